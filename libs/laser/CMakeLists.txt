@@ -1,0 +1,3 @@
+# Laser front-end: scan filtering, segmentation, wall tracking, events,
+# meet-point hypotheses (paper section 2, figure 1).
+gvgmap_add_library(laser DEPS mrpt::obs mrpt::maps mrpt::poses mrpt::math mrpt::config)

@@ -1,0 +1,68 @@
+#include <gvgmap/laser/types.h>
+
+#include <array>
+#include <cmath>
+
+namespace gvgmap::laser
+{
+const char* toString(TEndpointType t)
+{
+	switch (t)
+	{
+		case TEndpointType::Real:
+			return "real";
+		case TEndpointType::Occluded:
+			return "occluded";
+		case TEndpointType::Open:
+			return "open";
+	}
+	return "?";
+}
+
+const char* toString(TWallEventKind k)
+{
+	return k == TWallEventKind::Discontinuity ? "discontinuity" : "end";
+}
+
+namespace
+{
+constexpr std::array<const char*, 12> kTypeNames = {
+	"unknown",		   "straight",		 "turn_left",		  "turn_right",
+	"t_junction_left", "t_junction_right", "t_junction_end", "crossing",
+	"open_space",	   "dead_end",		 "obstacle_avoidable", "obstacle_blocking"};
+}
+
+const char* toString(TMeetPointType t)
+{
+	const auto i = static_cast<size_t>(t);
+	return i < kTypeNames.size() ? kTypeNames[i] : "unknown";
+}
+
+TMeetPointType meetPointTypeFromString(const std::string& s)
+{
+	for (size_t i = 0; i < kTypeNames.size(); i++)
+		if (s == kTypeNames[i]) return static_cast<TMeetPointType>(i);
+	return TMeetPointType::Unknown;
+}
+
+mrpt::math::TPoint2D TLineSegment::direction() const
+{
+	const double n = length();
+	if (n <= 0) return {-std::sin(theta), std::cos(theta)};
+	return (p1 - p0) * (1.0 / n);
+}
+
+double TLineSegment::signedDistance(const mrpt::math::TPoint2D& p) const
+{
+	return p.x * std::cos(theta) + p.y * std::sin(theta) - rho;
+}
+
+double TLineSegment::distanceTo(const mrpt::math::TPoint2D& p) const
+{
+	const auto d = p1 - p0;
+	const double L2 = d.sqrNorm();
+	double t = L2 > 0 ? ((p - p0).x * d.x + (p - p0).y * d.y) / L2 : 0;
+	t = std::min(1.0, std::max(0.0, t));
+	return (p - (p0 + d * t)).norm();
+}
+}  // namespace gvgmap::laser
