@@ -7,7 +7,8 @@ size_t TGvgGraph::countUnexploredExits() const
 	size_t n = 0;
 	for (const auto& nd : nodes)
 		for (const auto& e : nd.exits)
-			if (!e.explored) n++;
+			if (!e.explored)
+				n++;
 	return n;
 }
 }  // namespace gvgmap::gvg

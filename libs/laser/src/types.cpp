@@ -27,9 +27,10 @@ const char* toString(TWallEventKind k)
 namespace
 {
 constexpr std::array<const char*, 12> kTypeNames = {
-	"unknown",		   "straight",		 "turn_left",		  "turn_right",
-	"t_junction_left", "t_junction_right", "t_junction_end", "crossing",
-	"open_space",	   "dead_end",		 "obstacle_avoidable", "obstacle_blocking"};
+    "unknown",        "straight",           "turn_left",
+    "turn_right",     "t_junction_left",    "t_junction_right",
+    "t_junction_end", "crossing",           "open_space",
+    "dead_end",       "obstacle_avoidable", "obstacle_blocking"};
 }
 
 const char* toString(TMeetPointType t)
@@ -41,14 +42,16 @@ const char* toString(TMeetPointType t)
 TMeetPointType meetPointTypeFromString(const std::string& s)
 {
 	for (size_t i = 0; i < kTypeNames.size(); i++)
-		if (s == kTypeNames[i]) return static_cast<TMeetPointType>(i);
+		if (s == kTypeNames[i])
+			return static_cast<TMeetPointType>(i);
 	return TMeetPointType::Unknown;
 }
 
 mrpt::math::TPoint2D TLineSegment::direction() const
 {
 	const double n = length();
-	if (n <= 0) return {-std::sin(theta), std::cos(theta)};
+	if (n <= 0)
+		return {-std::sin(theta), std::cos(theta)};
 	return (p1 - p0) * (1.0 / n);
 }
 

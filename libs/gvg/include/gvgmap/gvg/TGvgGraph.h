@@ -18,23 +18,23 @@ namespace gvgmap::gvg
 /** One way out of a meet-point (the paper's "remaining paths"). */
 struct TExit
 {
-	double bearing = 0;  //!< direction in the odometry frame [rad]
+	double bearing = 0;     //!< direction in the odometry frame [rad]
 	bool explored = false;  //!< the robot arrived or left along it
-	int32_t edge = -1;  //!< edge id leaving through this exit, -1 if none
+	int32_t edge = -1;      //!< edge id leaving through this exit, -1 if none
 };
 
 struct TMeetPoint
 {
 	uint32_t id = 0;
 	laser::TMeetPointType type = laser::TMeetPointType::Unknown;
-	uint32_t degree = 0;  //!< number of GVG branches (== exits.size())
-	mrpt::math::TPose2D pose;  //!< odometry frame; yaw = arrival heading
+	uint32_t degree = 0;          //!< number of GVG branches (== exits.size())
+	mrpt::math::TPose2D pose;     //!< odometry frame; yaw = arrival heading
 	mrpt::math::TPose2D mapPose;  //!< globally optimised layout
-	double clearance = 0;  //!< distance to the nearest obstacles [m]
+	double clearance = 0;         //!< distance to the nearest obstacles [m]
 	std::vector<TExit> exits;
-	uint32_t observations = 0;  //!< scans that supported it
-	uint32_t visits = 0;  //!< times the robot passed by
-	double firstSeen = 0;  //!< timestamp [s]
+	uint32_t observations = 0;      //!< scans that supported it
+	uint32_t visits = 0;            //!< times the robot passed by
+	double firstSeen = 0;           //!< timestamp [s]
 	mrpt::math::TPose2D truthPose;  //!< ground truth when the input has it
 	bool hasTruth = false;
 };
@@ -42,18 +42,18 @@ struct TMeetPoint
 struct TGvgEdge
 {
 	uint32_t id = 0;
-	uint32_t from = 0, to = 0;  //!< meet-point ids
-	double length = 0;  //!< travelled GVG length [m]
+	uint32_t from = 0, to = 0;         //!< meet-point ids
+	double length = 0;                 //!< travelled GVG length [m]
 	std::vector<double> widthProfile;  //!< corridor width along it [m]
 	std::vector<mrpt::math::TPoint2D> polyline;  //!< in the from-node frame
-	mrpt::poses::CPosePDFGaussian relPose;  //!< to-node pose in from frame
+	mrpt::poses::CPosePDFGaussian relPose;       //!< to-node pose in from frame
 	bool revisit = false;  //!< closes a loop (re-visit constraint)
 };
 
 struct TGvgGraph
 {
 	std::vector<TMeetPoint> nodes;  //!< index == id
-	std::vector<TGvgEdge> edges;  //!< index == id
+	std::vector<TGvgEdge> edges;    //!< index == id
 
 	const TMeetPoint* node(uint32_t id) const
 	{

@@ -16,9 +16,9 @@ namespace gvgmap::laser
 struct TScanPoint
 {
 	double x = 0, y = 0;  //!< robot frame [m]
-	double range = 0;  //!< measured range [m]
-	double angle = 0;  //!< beam bearing in the robot frame [rad]
-	int beam = 0;  //!< index of the beam in the original scan
+	double range = 0;     //!< measured range [m]
+	double angle = 0;     //!< beam bearing in the robot frame [rad]
+	int beam = 0;         //!< index of the beam in the original scan
 };
 
 /** A pre-filtered scan: valid returns ordered by increasing bearing
@@ -26,19 +26,19 @@ struct TScanPoint
 struct TFilteredScan
 {
 	std::vector<TScanPoint> points;
-	size_t numBeams = 0;  //!< beams in the raw scan
+	size_t numBeams = 0;    //!< beams in the raw scan
 	size_t numInvalid = 0;  //!< beams dropped (NaN, inf, <=0, max range, zone)
-	double maxRange = 0;  //!< sensor max range [m]
-	double aperture = 0;  //!< field of view [rad]
+	double maxRange = 0;    //!< sensor max range [m]
+	double aperture = 0;    //!< field of view [rad]
 	double sensorX = 0, sensorY = 0;  //!< sensor position in the robot frame
 };
 
 /** Reliability of a segment end point (section 2 "events"). */
 enum class TEndpointType : uint8_t
 {
-	Real = 0,  //!< a corner: the next segment starts right there
+	Real = 0,      //!< a corner: the next segment starts right there
 	Occluded = 1,  //!< the next beam is much nearer: hidden behind something
-	Open = 2  //!< a range gap / invalid beams / end of the field of view
+	Open = 2       //!< a range gap / invalid beams / end of the field of view
 };
 const char* toString(TEndpointType t);
 
@@ -47,10 +47,10 @@ const char* toString(TEndpointType t);
 struct TLineSegment
 {
 	mrpt::math::TPoint2D p0, p1;  //!< end points, p0 has the lower bearing
-	double theta = 0;  //!< normal direction [rad]
+	double theta = 0;             //!< normal direction [rad]
 	double rho = 0;  //!< distance of the line to the origin [m], >= 0
-	mrpt::math::CMatrixDouble22 cov;  //!< covariance of (theta, rho)
-	double rmse = 0;  //!< fit residual [m]
+	mrpt::math::CMatrixDouble22 cov;         //!< covariance of (theta, rho)
+	double rmse = 0;                         //!< fit residual [m]
 	uint32_t firstPoint = 0, lastPoint = 0;  //!< indices in TFilteredScan
 	TEndpointType end0 = TEndpointType::Open, end1 = TEndpointType::Open;
 
@@ -68,11 +68,12 @@ struct TLineSegment
 struct TCorridorEstimate
 {
 	bool valid = false;
-	double width = 0;  //!< distance between the two walls [m]
-	double offset = 0;  //!< signed lateral distance robot -> bisector [m];
-						//!< > 0 when the robot is left of the bisector
+	double width = 0;    //!< distance between the two walls [m]
+	double offset = 0;   //!< signed lateral distance robot -> bisector [m];
+	                     //!< > 0 when the robot is left of the bisector
 	double heading = 0;  //!< bisector direction in the robot frame [rad]
-	mrpt::math::CMatrixDouble33 cov;  //!< covariance of (width, offset, heading)
+	mrpt::math::CMatrixDouble33
+	    cov;         //!< covariance of (width, offset, heading)
 	int wall1 = -1;  //!< index of the left wall segment in this scan, or -1
 	int wall2 = -1;  //!< index of the right wall segment in this scan, or -1
 	uint32_t scansTracked = 0;  //!< consecutive scans with a valid estimate
@@ -82,7 +83,7 @@ struct TCorridorEstimate
 enum class TWallEventKind : uint8_t
 {
 	Discontinuity = 0,  //!< two segments of one wall, gap > threshold
-	End = 1  //!< the wall ends (no continuation in sight)
+	End = 1             //!< the wall ends (no continuation in sight)
 };
 const char* toString(TWallEventKind k);
 
@@ -91,8 +92,8 @@ struct TWallEvent
 	TWallEventKind kind = TWallEventKind::End;
 	int side = 0;  //!< +1: left wall (wall1), -1: right wall (wall2)
 	mrpt::math::TPoint2D position;  //!< where the wall stops [m]
-	mrpt::math::TPoint2D resume;  //!< where it resumes (discontinuity only)
-	double gap = 0;  //!< gap length [m] (discontinuity only)
+	mrpt::math::TPoint2D resume;    //!< where it resumes (discontinuity only)
+	double gap = 0;                 //!< gap length [m] (discontinuity only)
 	double along = 0;  //!< distance along the corridor from the robot [m]
 };
 
@@ -100,17 +101,17 @@ struct TWallEvent
 enum class TMeetPointType : uint8_t
 {
 	Unknown = 0,
-	Straight,  //!< (a) no meet-point: keep on the edge
-	TurnLeft,  //!< L turn to the left
-	TurnRight,  //!< L turn to the right
-	TJunctionLeft,  //!< corridor goes on, a branch to the left
-	TJunctionRight,  //!< corridor goes on, a branch to the right
-	TJunctionEnd,  //!< corridor ends on a cross corridor (left and right)
-	Crossing,  //!< four ways
-	OpenSpace,  //!< opening into a room, hallway or door
-	DeadEnd,  //!< (e) the corridor is closed ahead
+	Straight,           //!< (a) no meet-point: keep on the edge
+	TurnLeft,           //!< L turn to the left
+	TurnRight,          //!< L turn to the right
+	TJunctionLeft,      //!< corridor goes on, a branch to the left
+	TJunctionRight,     //!< corridor goes on, a branch to the right
+	TJunctionEnd,       //!< corridor ends on a cross corridor (left and right)
+	Crossing,           //!< four ways
+	OpenSpace,          //!< opening into a room, hallway or door
+	DeadEnd,            //!< (e) the corridor is closed ahead
 	ObstacleAvoidable,  //!< (f) obstacle, corridor still passable
-	ObstacleBlocking  //!< obstacle blocking the corridor: a dead end
+	ObstacleBlocking    //!< obstacle blocking the corridor: a dead end
 };
 const char* toString(TMeetPointType t);
 /** Parses the strings printed by toString(); Unknown when not recognised. */
@@ -121,8 +122,8 @@ struct TMeetPointHypothesis
 {
 	TMeetPointType type = TMeetPointType::Unknown;
 	mrpt::math::TPoint2D position;  //!< predicted meet-point [m]
-	double distance = 0;  //!< from the robot [m]
-	double confidence = 0;  //!< in [0,1]
+	double distance = 0;            //!< from the robot [m]
+	double confidence = 0;          //!< in [0,1]
 };
 
 /** Everything the laser front-end extracts from one scan. */
