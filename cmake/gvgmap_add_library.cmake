@@ -29,6 +29,7 @@ function(gvgmap_add_library name)
   if(test_src)
     add_executable(test_${name} ${test_src})
     target_link_libraries(test_${name} PRIVATE ${target} GTest::gtest GTest::gtest_main)
+    target_include_directories(test_${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
     target_compile_definitions(test_${name} PRIVATE
       GVGMAP_SHARED_DIR="${GVGMAP_SHARED_DIR}"
       GVGMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

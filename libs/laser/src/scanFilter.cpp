@@ -61,20 +61,39 @@ TFilteredScan filterScan(
 	if (opts.max_use_range > 0)
 		maxR = std::min(maxR, opts.max_use_range);
 	out.points.reserve(n);
+	out.freeRange.assign(n, 0.0f);
+	auto bearingOf = [&](size_t i)
+	{
+		double gx, gy, gz;
+		const double a = scan.getScanAngle(i);
+		sp.composePoint(std::cos(a), std::sin(a), 0.0, gx, gy, gz);
+		return std::atan2(gy - out.sensorY, gx - out.sensorX);
+	};
+	if (n >= 2)
+	{
+		out.firstBeamBearing = bearingOf(0);
+		out.beamStep =
+		    std::remainder(bearingOf(1) - out.firstBeamBearing, 2 * M_PI);
+	}
 	for (size_t i = 0; i < n; i++)
 	{
 		const double r = scan.getScanRange(i);
 		const double a = scan.getScanAngle(i);
-		bool ok = scan.getScanRangeValidity(i) && std::isfinite(r) &&
-		          r > opts.min_range && r < maxR;
+		bool excluded = false;
 		for (const auto& z : opts.exclusion_zones)
 			if (a >= z.first && a <= z.second)
-				ok = false;
+				excluded = true;
+		const bool ok = !excluded && scan.getScanRangeValidity(i) &&
+		                std::isfinite(r) && r > opts.min_range && r < maxR;
 		if (!ok)
 		{
+			// No echo (max range / +inf): free as far as the sensor sees.
+			if (!excluded && (r >= maxR || (std::isinf(r) && r > 0)))
+				out.freeRange[i] = static_cast<float>(maxR);
 			out.numInvalid++;
 			continue;
 		}
+		out.freeRange[i] = static_cast<float>(r);
 		// Full 3D sensor pose: handles upside-down (roll = pi) mountings.
 		double gx, gy, gz;
 		sp.composePoint(r * std::cos(a), r * std::sin(a), 0.0, gx, gy, gz);

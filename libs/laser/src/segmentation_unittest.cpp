@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <gvgmap/laser/scanFilter.h>
 #include <gvgmap/laser/segmentation.h>
+#include <syntheticScan.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/random/RandomGenerators.h>
 
@@ -12,52 +13,8 @@ using mrpt::math::TPoint2D;
 
 namespace
 {
-struct TWall
-{
-	TPoint2D a, b;
-};
-
-// Exact ray casting of a SICK-like scan against wall segments (robot frame).
-mrpt::obs::CObservation2DRangeScan castScan(
-    const std::vector<TWall>& walls, size_t beams = 361, double aperture = M_PI,
-    bool rightToLeft = true, mrpt::poses::CPose3D sensorPose = {},
-    double noise = 0, double maxRange = 30)
-{
-	mrpt::obs::CObservation2DRangeScan s;
-	s.aperture = aperture;
-	s.rightToLeft = rightToLeft;
-	s.maxRange = maxRange;
-	s.sensorPose = sensorPose;
-	s.resizeScan(beams);
-	auto& rng = mrpt::random::getRandomGenerator();
-	rng.randomize(1234);
-	for (size_t i = 0; i < beams; i++)
-	{
-		const double a = s.getScanAngle(i) + sensorPose.yaw();
-		const double ox = sensorPose.x(), oy = sensorPose.y();
-		double best = maxRange;
-		for (const auto& w : walls)
-		{
-			// Solve o + t d = w.a + u (w.b - w.a).
-			const double dx = std::cos(a), dy = std::sin(a);
-			const double ex = w.b.x - w.a.x, ey = w.b.y - w.a.y;
-			const double den = dx * (-ey) - dy * (-ex);
-			if (std::abs(den) < 1e-12)
-				continue;
-			const double rx = w.a.x - ox, ry = w.a.y - oy;
-			const double t = (rx * (-ey) - ry * (-ex)) / den;
-			const double u = (dx * ry - dy * rx) / den;
-			if (t > 0 && u >= 0 && u <= 1)
-				best = std::min(best, t);
-		}
-		double r =
-		    best +
-		    (best < maxRange ? noise * rng.drawGaussian1D_normalized() : 0);
-		s.setScanRange(i, static_cast<float>(r));
-		s.setScanRangeValidity(i, best < maxRange);
-	}
-	return s;
-}
+using gvgmap::test::castScan;
+using gvgmap::test::TWall;
 
 // Corridor 2 m wide (walls y=+1, y=-1) from x=-3 to x=6, closed at x=6.
 std::vector<TWall> corridor()

@@ -1,5 +1,6 @@
 #include <gvgmap/laser/types.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -45,6 +46,20 @@ TMeetPointType meetPointTypeFromString(const std::string& s)
 		if (s == kTypeNames[i])
 			return static_cast<TMeetPointType>(i);
 	return TMeetPointType::Unknown;
+}
+
+double TFilteredScan::freeRangeAt(double a) const
+{
+	if (freeRange.empty() || beamStep == 0)
+		return 0;
+	const double f = std::remainder(a - firstBeamBearing, 2 * M_PI) / beamStep;
+	const double n = static_cast<double>(freeRange.size());
+	if (f < -0.5 || f > n - 0.5)
+		return 0;
+	const long i0 =
+	    std::clamp(static_cast<long>(std::floor(f)), 0L, long(n) - 1);
+	const long i1 = std::clamp(i0 + 1, 0L, long(n) - 1);
+	return std::min(freeRange[i0], freeRange[i1]);
 }
 
 mrpt::math::TPoint2D TLineSegment::direction() const

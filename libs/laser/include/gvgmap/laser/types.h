@@ -31,6 +31,16 @@ struct TFilteredScan
 	double maxRange = 0;    //!< sensor max range [m]
 	double aperture = 0;    //!< field of view [rad]
 	double sensorX = 0, sensorY = 0;  //!< sensor position in the robot frame
+	/** Per raw beam: how far the beam saw free space [m]: its range when
+	 * valid, maxRange for no-echo returns (nothing within range), 0 when
+	 * nothing is known (NaN, zero, exclusion zone). */
+	std::vector<float> freeRange;
+	double firstBeamBearing = 0;  //!< robot-frame bearing of raw beam 0 [rad]
+	double beamStep = 0;  //!< bearing increment per raw beam [rad] (signed)
+
+	/** Free distance seen from the sensor towards robot-frame bearing `a`
+	 * (the smaller of the two nearest beams; 0 outside the field of view). */
+	double freeRangeAt(double a) const;
 };
 
 /** Reliability of a segment end point (section 2 "events"). */

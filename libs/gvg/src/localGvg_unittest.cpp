@@ -1,0 +1,130 @@
+#include <gtest/gtest.h>
+#include <gvgmap/gvg/localGvg.h>
+#include <gvgmap/laser/scanFilter.h>
+#include <syntheticScan.h>
+
+#include <cmath>
+
+using namespace gvgmap;
+using gvgmap::test::TWall;
+using mrpt::math::TPoint2D;
+
+namespace
+{
+gvg::TLocalGvg localGvgOf(const std::vector<TWall>& w, double noise = 0)
+{
+	const auto scan = test::castScan(w, 361, M_PI, true, {}, noise);
+	const auto f = laser::filterScan(scan, {});
+	const auto s = laser::segmentScan(f, {});
+	return gvg::computeLocalGvg(f, s, gvg::TLocalGvgOptions());
+}
+
+double nearestExit(const gvg::TLocalMeetPoint& mp, double bearing)
+{
+	double best = 10;
+	for (double b : mp.exitBearings)
+		best = std::min(best, std::abs(std::remainder(b - bearing, 2 * M_PI)));
+	return best;
+}
+}  // namespace
+
+// Robot at the origin looking +x in a 2 m corridor (y in [-1,1]).
+TEST(localGvg, straightCorridorHasNoMeetPoint)
+{
+	const auto g = localGvgOf({{{-2, 1}, {9, 1}}, {{-2, -1}, {9, -1}}});
+	EXPECT_EQ(g.meetPoints.size(), 0u);
+	EXPECT_GT(g.edges.size(), 0u);
+}
+
+TEST(localGvg, tJunctionLeft)
+{
+	// Branch to the left at x in [4,6], 2 m wide, going up to y = 8.
+	const auto g = localGvgOf(
+	    {{{-2, 1}, {4, 1}},
+	     {{6, 1}, {9, 1}},
+	     {{-2, -1}, {9, -1}},
+	     {{4, 1}, {4, 8}},
+	     {{6, 1}, {6, 8}}});
+	ASSERT_EQ(g.meetPoints.size(), 1u);
+	const auto& mp = g.meetPoints[0];
+	// Equidistant to the right wall and both branch corners:
+	// 1 + (1 - y)^2 = (1 + y)^2 -> (5, 0.25), clearance 1.25.
+	EXPECT_NEAR(mp.position.x, 5.0, 0.1);
+	EXPECT_NEAR(mp.position.y, 0.25, 0.05);
+	EXPECT_NEAR(mp.clearance, 1.25, 0.05);
+	EXPECT_EQ(mp.degree(), 3u);
+	EXPECT_LT(nearestExit(mp, M_PI / 2), 0.2);
+	EXPECT_LT(nearestExit(mp, 0), 0.3);  // branches curve near the corners
+	EXPECT_LT(nearestExit(mp, M_PI), 0.3);
+}
+
+TEST(localGvg, crossingIsOneDegreeFourMeetPoint)
+{
+	const auto g = localGvgOf(
+	    {{{-2, 1}, {4, 1}},
+	     {{6, 1}, {9, 1}},
+	     {{-2, -1}, {4, -1}},
+	     {{6, -1}, {9, -1}},
+	     {{4, 1}, {4, 8}},
+	     {{6, 1}, {6, 8}},
+	     {{4, -1}, {4, -8}},
+	     {{6, -1}, {6, -8}}});
+	ASSERT_EQ(g.meetPoints.size(), 1u);
+	EXPECT_EQ(g.meetPoints[0].degree(), 4u);
+	EXPECT_NEAR(g.meetPoints[0].position.x, 5.0, 0.3);
+	EXPECT_NEAR(g.meetPoints[0].position.y, 0.0, 0.3);
+}
+
+TEST(localGvg, lTurnIsNotAMeetPoint)
+{
+	// Corridor turning left at x = 5: outer walls y=-1 up to x=6, x=6 up.
+	const auto g = localGvgOf(
+	    {{{-2, 1}, {4, 1}},
+	     {{4, 1}, {4, 8}},
+	     {{-2, -1}, {6, -1}},
+	     {{6, -1}, {6, 8}}});
+	EXPECT_EQ(g.meetPoints.size(), 0u);
+}
+
+TEST(localGvg, deadEnd)
+{
+	const auto g =
+	    localGvgOf({{{-2, 1}, {5, 1}}, {{-2, -1}, {5, -1}}, {{5, -1}, {5, 1}}});
+	EXPECT_EQ(g.meetPoints.size(), 0u);
+	ASSERT_EQ(g.deadEnds.size(), 1u);
+	EXPECT_NEAR(g.deadEnds[0].position.x, 4.0, 0.15);
+	EXPECT_NEAR(g.deadEnds[0].position.y, 0.0, 0.1);
+}
+
+TEST(localGvg, doorIntoRoomIsAMeetPoint)
+{
+	// 0.9 m door at x in [3.55, 4.45] on the left wall, 4x4 m room behind.
+	const auto g = localGvgOf(
+	    {{{-2, 1}, {3.55, 1}},
+	     {{4.45, 1}, {9, 1}},
+	     {{-2, -1}, {9, -1}},
+	     {{2, 1.1}, {3.55, 1.1}},
+	     {{4.45, 1.1}, {6, 1.1}},
+	     {{2, 1.1}, {2, 5.1}},
+	     {{6, 1.1}, {6, 5.1}},
+	     {{2, 5.1}, {6, 5.1}}});
+	ASSERT_GE(g.meetPoints.size(), 1u);
+	const auto& mp = g.meetPoints[0];
+	EXPECT_NEAR(mp.position.x, 4.0, 0.15);
+	EXPECT_LT(mp.position.y, 0.5);
+	EXPECT_LT(nearestExit(mp, M_PI / 2), 0.3);
+}
+
+TEST(localGvg, noisyTJunctionStillOneMeetPoint)
+{
+	const auto g = localGvgOf(
+	    {{{-2, 1}, {4, 1}},
+	     {{6, 1}, {9, 1}},
+	     {{-2, -1}, {9, -1}},
+	     {{4, 1}, {4, 8}},
+	     {{6, 1}, {6, 8}}},
+	    0.01);
+	ASSERT_EQ(g.meetPoints.size(), 1u);
+	EXPECT_NEAR(g.meetPoints[0].position.x, 5.0, 0.15);
+	EXPECT_NEAR(g.meetPoints[0].position.y, 0.25, 0.1);
+}
