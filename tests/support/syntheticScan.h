@@ -3,6 +3,7 @@
 #pragma once
 
 #include <mrpt/math/TPoint2D.h>
+#include <mrpt/math/TPose2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/random/RandomGenerators.h>
@@ -66,5 +67,51 @@ inline std::vector<TWall> box(double x0, double y0, double x1, double y1)
 	    {{x1, y0}, {x1, y1}},
 	    {{x1, y1}, {x0, y1}},
 	    {{x0, y1}, {x0, y0}}};
+}
+}  // namespace gvgmap::test
+
+namespace gvgmap::test
+{
+/** Walls expressed in the frame of a robot at `pose` (world frame). */
+inline std::vector<TWall> wallsInRobotFrame(
+    const std::vector<TWall>& world, const mrpt::math::TPose2D& pose)
+{
+	std::vector<TWall> out;
+	const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+	auto tr = [&](const mrpt::math::TPoint2D& p)
+	{
+		const double dx = p.x - pose.x, dy = p.y - pose.y;
+		return mrpt::math::TPoint2D(c * dx + s * dy, -s * dx + c * dy);
+	};
+	for (const auto& w : world)
+		out.push_back({tr(w.a), tr(w.b)});
+	return out;
+}
+
+/** Poses every `step` metres along a polyline of waypoints, heading along
+ * each leg (the robot turns on the spot at the waypoints). */
+inline std::vector<mrpt::math::TPose2D> drivePath(
+    const std::vector<mrpt::math::TPoint2D>& wps, double step = 0.1)
+{
+	std::vector<mrpt::math::TPose2D> out;
+	for (size_t i = 0; i + 1 < wps.size(); i++)
+	{
+		const auto d = wps[i + 1] - wps[i];
+		const double L = d.norm(), yaw = std::atan2(d.y, d.x);
+		for (double t = 0; t < L; t += step)
+			out.emplace_back(
+			    wps[i].x + d.x * t / L, wps[i].y + d.y * t / L, yaw);
+	}
+	return out;
+}
+
+/** A "ladder" of corridors 2 m wide: centre lines on the rectangle
+ * [0,20]x[0,10] plus the rung x = 10. T junctions at (10,0), (10,10). */
+inline std::vector<TWall> ladderWorld()
+{
+	std::vector<TWall> w = box(-1, -1, 21, 11);
+	for (const auto& b : {box(1, 1, 9, 9), box(11, 1, 19, 9)})
+		w.insert(w.end(), b.begin(), b.end());
+	return w;
 }
 }  // namespace gvgmap::test

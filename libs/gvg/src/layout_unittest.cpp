@@ -249,7 +249,11 @@ TEST(GvgLayout, OptionsLoadAndValidate)
 
 	mrpt::config::CConfigFileMemory out;
 	o.saveToConfigFile(out, "layout");
-	EXPECT_EQ(out.read_int("layout", "max_iterations", 0), 25);
+	// Parse the written text back, as an .ini regenerated from code would be.
+	std::string text;
+	out.getContent(text);
+	const mrpt::config::CConfigFileMemory reread(text);
+	EXPECT_EQ(reread.read_int("layout", "max_iterations", 0), 25);
 
 	mrpt::config::CConfigFileMemory bad("[layout]\nmax_iterations = 0\n");
 	EXPECT_ANY_THROW(o.loadFromConfigFile(bad, "layout"));

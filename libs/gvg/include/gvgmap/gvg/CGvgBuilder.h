@@ -1,0 +1,180 @@
+/* gvgmap: incremental construction of the GVG while a log is read (paper,
+ * section 2, main loop "if closest(mp) not reached: track walls, check
+ * events; else confirm closest(mp), update graph").
+ *
+ * For every scan the builder receives the robot's odometry pose and the
+ * scan's local GVG (localGvg.h). Then:
+ *  1. meet-point observations within max_observation_range are moved to the
+ *     odometry frame and associated with meet-point tracks (hypotheses);
+ *  2. a track is confirmed once it has min_observations and the robot has
+ *     come within confirm_distance of it: "verified as the robot approaches";
+ *     tracks the robot leaves behind unconfirmed are rejected;
+ *  3. a confirmed meet-point is matched against the graph (re-visit): the
+ *     odometry gate grows with the distance travelled since the last
+ *     recognised node (drift), the degree and the exit bearings must agree,
+ *     and an optional evidence hook (later: visual landmarks) can veto or
+ *     favour a candidate; a match adds a loop-closure edge instead of a node;
+ *  4. the GVG path the robot followed since the previous meet-point becomes
+ *     an edge: polyline (bisector points when the corridor is tracked, else
+ *     the robot path), width profile, and the relative pose of the two node
+ *     frames with an odometry covariance; exits used are marked explored.
+ * Node frames: position = meet-point, yaw = robot heading when confirmed.
+ * A re-visited node's frame is re-expressed in the current odometry frame by
+ * aligning its exits (rotation drift), which gives the loop-closure edge. */
+#pragma once
+
+#include <gvgmap/gvg/TGvgGraph.h>
+#include <gvgmap/gvg/localGvg.h>
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/poses/CPose2D.h>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace gvgmap::gvg
+{
+struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
+{
+	/** [m] observations farther from the robot are ignored: the hypothesis
+	 * horizon of the paper, "typically about 5 m" (5.0) */
+	double max_observation_range = 5.0;
+	/** [m] an observation this close to a track supports it (0.8) */
+	double track_match_distance = 0.8;
+	uint32_t min_observations = 3;  //!< to confirm a track (3)
+	/** [m] confirmed when the robot has come this close (2.0) */
+	double confirm_distance = 2.0;
+	/** [m] unconfirmed tracks are dropped once the robot is this far past
+	 * them (4.0) */
+	double reject_distance = 4.0;
+	/** [m] base re-visit gate (1.5) */
+	double revisit_gate = 1.5;
+	/** [m/m] gate growth per metre travelled since the last recognised
+	 * node: odometry drift (0.05) */
+	double revisit_gate_per_m = 0.05;
+	/** [m] cap of the gate (6.0) */
+	double revisit_gate_max = 6.0;
+	/** [deg] exit bearings agreeing within this match (30) */
+	double exit_match_deg = 30;
+	/** [deg] largest rotation drift searched when aligning exits (45) */
+	double max_rotation_drift_deg = 45;
+	/** [deg] an exit ahead of the arrival direction within this is
+	 * "straight on" for the meet-point type (40) */
+	double straight_tolerance_deg = 40;
+	/** [m] meet-points with more clearance are open spaces (2.0) */
+	double open_space_clearance = 2.0;
+	/** [m] odometry jumps beyond this split the path (no edge across) (2.0) */
+	double max_odometry_jump = 2.0;
+	/** odometry noise: sigma_xy = a + b * distance (0.05, 0.05 / m) */
+	double odo_sigma_xy = 0.05, odo_sigma_xy_per_m = 0.05;
+	/** odometry noise: sigma_yaw = a + b * distance [rad, rad/m] */
+	double odo_sigma_yaw = 0.01, odo_sigma_yaw_per_m = 0.01;
+	/** [m] polyline points are kept every this much travel (0.2) */
+	double polyline_step = 0.2;
+
+	void loadFromConfigFile(
+	    const mrpt::config::CConfigFileBase& c,
+	    const std::string& section) override;
+	void saveToConfigFile(
+	    mrpt::config::CConfigFileBase& c,
+	    const std::string& section) const override;
+};
+
+/** What one scan brings to the builder. */
+struct TBuilderInput
+{
+	double timestamp = 0;                 //!< [s]
+	mrpt::poses::CPose2D odometry;        //!< robot pose, odometry frame
+	const TLocalGvg* localGvg = nullptr;  //!< robot frame
+	/** GVG edge estimate from the wall tracker (robot frame), if valid */
+	const laser::TCorridorEstimate* corridor = nullptr;
+	std::optional<mrpt::math::TPose2D> truth;  //!< ground-truth robot pose
+};
+
+class CGvgBuilder
+{
+public:
+	explicit CGvgBuilder(const TGvgBuilderOptions& o = {}) : m_opts(o) {}
+
+	/** Evidence hook for re-visits (later: visual landmarks): returns a
+	 * score added to the geometric one (>= 0 favours, -inf vetoes). */
+	using TRevisitEvidence =
+	    std::function<double(const TMeetPoint& seen, const TMeetPoint& known)>;
+	void setRevisitEvidence(TRevisitEvidence f) { m_evidence = std::move(f); }
+
+	void processScan(const TBuilderInput& in);
+	/** Breaks the path (odometry jump, gap in the log): no edge across. */
+	void breakPath();
+
+	const TGvgGraph& graph() const { return m_graph; }
+	/** Ids of the nodes confirmed or re-visited by the last processScan(). */
+	const std::vector<uint32_t>& lastConfirmed() const
+	{
+		return m_lastConfirmed;
+	}
+	/** Number of meet-point tracks currently pending (hypotheses). */
+	size_t pendingTracks() const { return m_tracks.size(); }
+	size_t rejectedTracks() const { return m_rejected; }
+	size_t revisits() const { return m_revisits; }
+	/** Pose of the current anchor node frame in the odometry frame and its
+	 * id (-1 before the first node): used to place scans on the map. */
+	int anchorNode() const { return m_lastNode; }
+	const mrpt::poses::CPose2D& anchorFrame() const { return m_lastNodeFrame; }
+
+private:
+	struct TExitVotes
+	{
+		double bearing;  // odometry frame
+		double votes;
+		double openVotes;
+	};
+	struct TTrack
+	{
+		mrpt::math::TPoint2D sum;
+		double weight = 0;
+		uint32_t count = 0;
+		double clearanceSum = 0;
+		std::vector<TExitVotes> exits;
+		double minRobotDist = 1e9;
+		double lastSeenTravel = 0;  // odometer when last observed
+		double firstSeen = 0;
+		int node = -1;  // graph node once confirmed
+		mrpt::math::TPoint2D position() const { return sum * (1.0 / weight); }
+	};
+
+	void observe(const TBuilderInput& in);
+	void confirm(TTrack& t, const TBuilderInput& in);
+	std::vector<double> exitBearingsOf(const TTrack& t) const;
+	laser::TMeetPointType classify(
+	    const std::vector<double>& exits, double arrivalHeading,
+	    double clearance) const;
+	/** Best rotation aligning `seen` exits onto `known` ones; score = number
+	 * of matched exits. */
+	double alignExits(
+	    const std::vector<double>& seen, const std::vector<double>& known,
+	    int& matched) const;
+	std::vector<mrpt::math::TPoint2D> trimmedPath(
+	    const mrpt::math::TPoint2D& to) const;
+	void closeEdge(
+	    uint32_t to, const mrpt::poses::CPose2D& toFrame, bool revisit);
+	void markExit(TMeetPoint& n, double bearing, int32_t edge);
+
+	TGvgBuilderOptions m_opts;
+	TRevisitEvidence m_evidence;
+	TGvgGraph m_graph;
+	std::vector<TTrack> m_tracks;
+	std::vector<uint32_t> m_lastConfirmed;
+	size_t m_rejected = 0, m_revisits = 0;
+
+	// Path since the last node.
+	int m_lastNode = -1;
+	mrpt::poses::CPose2D m_lastNodeFrame;      // its frame, odometry frame
+	std::vector<mrpt::math::TPoint2D> m_path;  // odometry frame
+	std::vector<double> m_widths;
+	double m_odometer = 0;  // total travelled distance
+	double m_travelSinceNode = 0;
+	double m_travelSinceAnchor = 0;  // since the last recognised node
+	std::optional<mrpt::poses::CPose2D> m_prevOdo;
+};
+
+}  // namespace gvgmap::gvg
