@@ -16,7 +16,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # the linker, and the plugin loaded by stock MRPT apps links them.
 set(BUILD_SHARED_LIBS ON)
 
-foreach(m system io serialization config containers math poses obs maps slam
+foreach(m system io serialization config containers math poses obs maps slam tclap
         graphs graphslam opengl img topography)
   find_package(mrpt-${m} REQUIRED)
 endforeach()
@@ -40,6 +40,7 @@ add_subdirectory(libs/laser)
 add_subdirectory(libs/topo)
 add_subdirectory(libs/gvg)
 add_subdirectory(libs/obs)
+add_subdirectory(libs/mapping)
 add_subdirectory(apps)
 add_subdirectory(tests)
 add_subdirectory(benchmarks)

@@ -8,25 +8,13 @@
 #include <string>
 
 #include "internal.h"
+#include <gvgmap/topo/textIo.h>
 
 namespace gvgmap::topo
 {
 namespace
 {
-// Shortest text that reads back to the same double; JSON has no NaN/inf.
-void num(std::string& o, double v)
-{
-	if (!std::isfinite(v))
-	{
-		o += "null";
-		return;
-	}
-	if (v == 0)
-		v = 0;  // no "-0"
-	char buf[32];
-	const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-	o.append(buf, r.ptr);
-}
+void num(std::string& o, double v) { o += jsonNumber(v); }
 
 void num(std::string& o, uint32_t v)
 {
@@ -41,42 +29,7 @@ void boolean(std::string& o, bool v)
 	o += v ? "true" : "false";
 }
 
-void str(std::string& o, const std::string& s)
-{
-	o += '"';
-	for (const char ch : s)
-	{
-		const auto c = static_cast<unsigned char>(ch);
-		switch (c)
-		{
-			case '"':
-				o += "\\\"";
-				break;
-			case '\\':
-				o += "\\\\";
-				break;
-			case '\n':
-				o += "\\n";
-				break;
-			case '\r':
-				o += "\\r";
-				break;
-			case '\t':
-				o += "\\t";
-				break;
-			default:
-				if (c < 0x20)
-				{
-					char buf[8];
-					std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-					o += buf;
-				}
-				else
-					o += ch;  // UTF-8 passes through
-		}
-	}
-	o += '"';
-}
+void str(std::string& o, const std::string& s) { o += jsonQuote(s); }
 
 void key(std::string& o, const char* k)
 {

@@ -1,4 +1,5 @@
 #include "internal.h"
+#include <gvgmap/topo/textIo.h>
 
 #include <filesystem>
 #include <fstream>
@@ -47,6 +48,10 @@ TAnnotations readAnnotations(mrpt::serialization::CArchive& in)
 	return list;
 }
 
+}  // namespace gvgmap::topo::internal
+
+namespace gvgmap::topo
+{
 void writeTextFileAtomically(
     const std::string& path, const std::function<void(std::ostream&)>& fill)
 {
@@ -126,4 +131,4 @@ std::string oneLine(const std::string& what)
 	return location.empty() ? std::string("unknown error") : location;
 }
 
-}  // namespace gvgmap::topo::internal
+}  // namespace gvgmap::topo

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <gvgmap/topo/annotations.h>
+#include <gvgmap/topo/textIo.h>
 #include <mrpt/math/TPose2D.h>
 #include <mrpt/serialization/CArchive.h>
 
@@ -21,12 +22,7 @@ void writeAnnotations(
     mrpt::serialization::CArchive& out, const TAnnotations& list);
 TAnnotations readAnnotations(mrpt::serialization::CArchive& in);
 
-/** Runs `fill` on a stream to path+".tmp", then renames it onto path.
- * \exception std::runtime_error naming `path`; the tmp file is removed. */
-void writeTextFileAtomically(
-    const std::string& path, const std::function<void(std::ostream&)>& fill);
-
-/** The gist of a (possibly multi-line, MRPT-stacked) exception message. */
-std::string oneLine(const std::string& what);
+using topo::oneLine;
+using topo::writeTextFileAtomically;
 
 }  // namespace gvgmap::topo::internal

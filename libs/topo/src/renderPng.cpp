@@ -92,7 +92,7 @@ void dashedPolyline(
 		if (L <= 0)
 			continue;
 		double s = 0;
-		while (s < L)
+		while (L - s > 1e-9)
 		{
 			if (phase < on)
 			{
@@ -107,8 +107,12 @@ void dashedPolyline(
 				phase += e - s;
 				s = e;
 			}
-			if (phase >= period)
-				phase -= period;
+			// Float rounding can leave phase a hair below a boundary: snap it
+			// so every pass makes progress.
+			if (phase >= period - 1e-9)
+				phase = 0;
+			else if (phase < on && on - phase < 1e-9)
+				phase = on;
 		}
 	}
 }

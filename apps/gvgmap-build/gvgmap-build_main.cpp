@@ -1,0 +1,73 @@
+/* gvgmap-build: rawlog or CARMEN log -> GVG map (see README). */
+#include <gvgmap/mapping/CMapBuilderApp.h>
+#include <gvgmap/topo/textIo.h>
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+#include <mrpt/config/CConfigFile.h>
+#include <mrpt/core/exceptions.h>
+
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+	TCLAP::CmdLine cmd(
+	    "gvgmap-build: GVG map from a rawlog or CARMEN log", ' ', "0.1");
+	TCLAP::ValueArg<std::string> argIn(
+	    "i", "input", "rawlog, .log or .log.gz", true, "", "FILE", cmd);
+	TCLAP::ValueArg<std::string> argOut(
+	    "o", "out", "output folder", true, "", "DIR", cmd);
+	TCLAP::ValueArg<std::string> argCfg(
+	    "c", "config", "ini file (config-ini/gvgmap-build.ini)", false, "",
+	    "FILE.ini", cmd);
+	TCLAP::SwitchArg argQuiet("q", "quiet", "no progress on stderr", cmd);
+	try
+	{
+		cmd.parse(argc, argv);
+	}
+	catch (const TCLAP::ArgException& e)
+	{
+		std::cerr << "gvgmap-build: " << e.error() << " (" << e.argId()
+		          << ")\n";
+		return 1;
+	}
+	gvgmap::mapping::CMapBuilderApp app;
+	app.quiet = argQuiet.getValue();
+	try
+	{
+		if (argCfg.isSet())
+		{
+			if (!std::filesystem::exists(argCfg.getValue()))
+				throw std::runtime_error(
+				    argCfg.getValue() + ": cannot open config file");
+			app.options.loadFromConfigFile(
+			    mrpt::config::CConfigFile(argCfg.getValue()));
+		}
+		std::signal(
+		    SIGINT, [](int)
+		    { gvgmap::mapping::CMapBuilderApp::interruptRequested = true; });
+		std::signal(
+		    SIGTERM, [](int)
+		    { gvgmap::mapping::CMapBuilderApp::interruptRequested = true; });
+		const auto r = app.run(argIn.getValue(), argOut.getValue());
+		if (!app.quiet)
+			std::cerr << "[gvgmap-build] " << r.graph.nodes.size()
+			          << " meet-points, " << r.graph.edges.size() << " edges, "
+			          << r.revisits << " re-visits, " << r.scans << " scans, "
+			          << r.laserUsPerScanMedian << " us/scan; outputs in "
+			          << argOut.getValue() << "\n";
+		if (r.partial)
+		{
+			std::cerr << "gvgmap-build: " << r.error
+			          << " (partial map written)\n";
+			return 2;
+		}
+		return 0;
+	}
+	catch (const std::exception& e)
+	{
+		std::cerr << "gvgmap-build: " << gvgmap::topo::oneLine(e.what())
+		          << "\n";
+		return 1;
+	}
+}

@@ -1,0 +1,370 @@
+#include <gvgmap/mapping/CMapBuilderApp.h>
+#include <gvgmap/obs/CObservationGvgMeetPoint.h>
+#include <gvgmap/obs/CObservationGvgScanFeatures.h>
+#include <gvgmap/obs/readers.h>
+#include <gvgmap/topo/CTopoMap.h>
+#include <gvgmap/topo/exporters.h>
+#include <gvgmap/topo/textIo.h>
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/serialization/CArchive.h>
+#include <mrpt/system/CTicTac.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace gvgmap::mapping
+{
+using mrpt::poses::CPose2D;
+
+std::atomic<bool> CMapBuilderApp::interruptRequested{false};
+
+void TMapBuildOptions::loadFromConfigFile(
+    const mrpt::config::CConfigFileBase& c)
+{
+	scans.loadFromConfigFile(c);
+	builder.loadFromConfigFile(c, "gvg_builder");
+	layout.loadFromConfigFile(c, "layout");
+	const std::string s = "output";
+	MRPT_LOAD_CONFIG_VAR(laser_label, string, c, s);
+	MRPT_LOAD_CONFIG_VAR(render_every_n_scans, uint64_t, c, s);
+	MRPT_LOAD_CONFIG_VAR(render_every_n_points, uint64_t, c, s);
+	MRPT_LOAD_CONFIG_VAR(png_resolution, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(write_annotated_rawlog, bool, c, s);
+	ASSERT_GE_(render_every_n_scans, 1U);
+	ASSERT_GE_(render_every_n_points, 1U);
+	ASSERT_GT_(png_resolution, 0.0);
+}
+
+void TMapBuildOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
+{
+	scans.saveToConfigFile(c);
+	builder.saveToConfigFile(c, "gvg_builder");
+	layout.saveToConfigFile(c, "layout");
+	const std::string s = "output";
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    laser_label, "laser to map with (empty: first seen)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(render_every_n_scans, "draw every n-th scan");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    render_every_n_points, "draw every n-th point of a scan");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(png_resolution, "[m/px] map.png resolution");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    write_annotated_rawlog, "write annotated.rawlog");
+}
+
+namespace
+{
+// Writes annotated.rawlog in the input's layout: observations-only items
+// are written at once, a sensory frame when the next one starts (its
+// annotations are inserted then, after the reader is done with it).
+class CAnnotatedRawlogWriter
+{
+public:
+	explicit CAnnotatedRawlogWriter(const std::string& path)
+	    : m_path(path), m_tmp(path + ".tmp")
+	{
+		if (!m_out.open(m_tmp, 1))
+			throw std::runtime_error("Cannot write '" + m_tmp + "'");
+	}
+	void item(const obs::TInputItem& it)
+	{
+		if (it.sensoryFrame)
+		{
+			if (it.sensoryFrame != m_sf)
+				flushFrame();
+			m_sf = it.sensoryFrame;
+			m_actions = it.actions;
+			return;
+		}
+		flushFrame();
+		mrpt::serialization::archiveFrom(m_out) << *it.obs;
+	}
+	void annotate(const mrpt::obs::CObservation::Ptr& o)
+	{
+		if (m_sf)
+			m_pending.push_back(o);
+		else
+			mrpt::serialization::archiveFrom(m_out) << *o;
+	}
+	void finish()
+	{
+		flushFrame();
+		m_out.close();
+		std::filesystem::rename(m_tmp, m_path);
+	}
+
+private:
+	void flushFrame()
+	{
+		if (!m_sf)
+			return;
+		for (auto& o : m_pending)
+			m_sf->insert(o);
+		auto arch = mrpt::serialization::archiveFrom(m_out);
+		if (m_actions)
+			arch << *m_actions;
+		arch << *m_sf;
+		m_sf.reset();
+		m_actions.reset();
+		m_pending.clear();
+	}
+	std::string m_path, m_tmp;
+	mrpt::io::CFileGZOutputStream m_out;
+	mrpt::obs::CSensoryFrame::Ptr m_sf;
+	mrpt::obs::CActionCollection::Ptr m_actions;
+	std::vector<mrpt::obs::CObservation::Ptr> m_pending;
+};
+
+struct TScanRecord
+{
+	CPose2D odometry;
+	int anchor = -1;
+	CPose2D anchorFrame;
+	std::vector<mrpt::math::TPoint2D> points;  // robot frame, decimated
+};
+
+double median(std::vector<double> v)
+{
+	if (v.empty())
+		return 0;
+	std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+	return v[v.size() / 2];
+}
+}  // namespace
+
+TMapBuildResult CMapBuilderApp::run(
+    const std::string& input, const std::string& outDir)
+{
+	mrpt::system::CTicTac wall;
+	TMapBuildResult res;
+	res.input = input;
+	auto reader = obs::openInput(input);  // throws "FILE: cannot open"
+	res.format = reader->formatName();
+	std::filesystem::create_directories(outDir);
+	const std::string dir = outDir + "/";
+
+	std::unique_ptr<CAnnotatedRawlogWriter> rawlogOut;
+	if (options.write_annotated_rawlog)
+		rawlogOut =
+		    std::make_unique<CAnnotatedRawlogWriter>(dir + "annotated.rawlog");
+
+	CScanProcessor processor(options.scans);
+	gvg::CGvgBuilder builder(options.builder);
+	TScanResult sr;
+	CPose2D odo, odoAtLastScan;
+	bool haveScan = false;
+	std::vector<double> laserUs;
+	std::vector<TScanRecord> records;
+	std::string laserLabel = options.laser_label;
+	mrpt::Clock::time_point lastStamp{};
+	mrpt::system::CTicTac progressClock, scanClock;
+	auto warn = [&](const std::string& w)
+	{
+		res.warningCount++;
+		if (res.warnings.size() < 1000)
+			res.warnings.push_back(w);
+	};
+
+	obs::TInputItem it;
+	while (!interruptRequested && reader->next(it))
+	{
+		res.objects++;
+		if (rawlogOut)
+			rawlogOut->item(it);
+		if (it.hasOdometryIncrement)
+			odo = odo + it.odometryIncrement;
+		if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(
+		        it.obs))
+			odo = o->odometry;
+		auto scan =
+		    std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(
+		        it.obs);
+		if (!scan)
+			continue;
+		if (laserLabel.empty())
+			laserLabel = scan->sensorLabel;
+		if (scan->sensorLabel != laserLabel)
+			continue;
+		if (it.hasOdometry)
+			odo = CPose2D(it.odometry);
+		const std::string where =
+		    input + ": " +
+		    (it.lineNumber ? "line " + std::to_string(it.lineNumber)
+		                   : "object #" + std::to_string(it.objectIndex));
+		if (haveScan && scan->timestamp < lastStamp)
+			warn(where + ": timestamp goes backwards");
+		lastStamp = scan->timestamp;
+
+		const CPose2D inc = haveScan ? odo - odoAtLastScan : CPose2D();
+		if (haveScan && inc.norm() > options.builder.max_odometry_jump)
+		{
+			warn(
+			    where + ": odometry jump of " + std::to_string(inc.norm()) +
+			    " m: path broken");
+			processor.reset();
+		}
+		scanClock.Tic();
+		processor.process(*scan, inc, sr);
+		gvg::TBuilderInput in;
+		in.timestamp = mrpt::Clock::toDouble(scan->timestamp);
+		in.odometry = odo;
+		in.localGvg = &sr.localGvg;
+		in.corridor = &sr.features.corridor;
+		if (it.hasTruth)
+			in.truth = it.truth;
+		builder.processScan(in);
+		laserUs.push_back(scanClock.Tac() * 1e6);
+		haveScan = true;
+		odoAtLastScan = odo;
+		res.scans++;
+		if (sr.scan.points.empty())
+		{
+			res.emptyScans++;
+			if (res.emptyScans <= 20)
+				warn(where + ": scan without any valid range");
+		}
+
+		// Plugin observations.
+		auto f = std::make_shared<obs::CObservationGvgScanFeatures>();
+		f->features = sr.features;
+		f->timestamp = scan->timestamp;
+		f->sensorLabel = "GVG_SCAN";
+		f->sourceSensorLabel = scan->sensorLabel;
+		if (rawlogOut)
+			rawlogOut->annotate(f);
+		for (uint32_t id : builder.lastConfirmed())
+		{
+			auto m = std::make_shared<obs::CObservationGvgMeetPoint>();
+			m->meetPoint = builder.graph().nodes[id];
+			m->timestamp = scan->timestamp;
+			m->sensorLabel = "GVG_MEETPOINT";
+			if (rawlogOut)
+				rawlogOut->annotate(m);
+		}
+
+		TScanRecord rec;
+		rec.odometry = odo;
+		rec.anchor = builder.anchorNode();
+		rec.anchorFrame = builder.anchorFrame();
+		if (res.scans % options.render_every_n_scans == 0)
+			for (size_t k = 0; k < sr.scan.points.size();
+			     k += options.render_every_n_points)
+				rec.points.emplace_back(
+				    sr.scan.points[k].x, sr.scan.points[k].y);
+		records.push_back(std::move(rec));
+		if (it.hasTruth)
+			res.truthTrajectory.push_back(it.truth);
+
+		if (!quiet && progressClock.Tac() > 1.0)
+		{
+			progressClock.Tic();
+			std::cerr << "\r[gvgmap-build] scans " << res.scans
+			          << " | meet-points " << builder.graph().nodes.size()
+			          << " | edges " << builder.graph().edges.size()
+			          << " | pending hypotheses " << builder.pendingTracks()
+			          << "   " << std::flush;
+		}
+	}
+	if (!quiet)
+		std::cerr << "\r[gvgmap-build] scans " << res.scans << " | meet-points "
+		          << builder.graph().nodes.size() << " | edges "
+		          << builder.graph().edges.size() << "          \n";
+	if (reader->partial())
+	{
+		res.partial = true;
+		res.error = reader->error();
+	}
+	if (interruptRequested)
+	{
+		res.partial = true;
+		res.error = input + ": interrupted after " +
+		            std::to_string(res.objects) + " objects";
+	}
+	for (const auto& w : reader->warnings())
+		warn(w);
+
+	// Layout, then every scan placed through its anchor node.
+	res.graph = builder.graph();
+	gvg::optimizeLayout(res.graph, options.layout);
+	res.revisits = builder.revisits();
+	res.rejectedHypotheses = builder.rejectedTracks();
+	topo::TMapRenderData render;
+	for (const auto& r : records)
+	{
+		CPose2D p = r.odometry;
+		if (r.anchor >= 0)
+			p = CPose2D(res.graph.nodes[r.anchor].mapPose) +
+			    (r.odometry - r.anchorFrame);
+		res.trajectory.push_back(p.asTPose());
+		for (const auto& q : r.points)
+		{
+			mrpt::math::TPoint2D g;
+			p.composePoint(q.x, q.y, g.x, g.y);
+			render.scanPoints.push_back(g);
+		}
+	}
+	res.laserUsPerScanMedian = median(laserUs);
+
+	// Outputs.
+	if (rawlogOut)
+		rawlogOut->finish();
+	topo::CTopoMap::fromGraph(res.graph).saveToFile(dir + "map.gvgmap");
+	topo::writeMapJson(res.graph, dir + "map.json");
+	topo::writeMapGraph(res.graph, dir + "map.graph");
+	render.graph = res.graph;
+	render.trajectory = res.trajectory;
+	render.truthTrajectory = res.truthTrajectory;
+	render.title =
+	    "gvgmap-build: " + std::filesystem::path(input).filename().string();
+	topo::TPngOptions png;
+	png.resolution = options.png_resolution;
+	topo::writeMapPng(render, dir + "map.png", png);
+	topo::writeMap3DScene(render, dir + "map.3Dscene");
+	res.wallTimeS = wall.Tac();
+	topo::writeTextFileAtomically(
+	    dir + "report.json", [&](std::ostream& o) { o << reportToJson(res); });
+	return res;
+}
+
+std::string reportToJson(const TMapBuildResult& r)
+{
+	using topo::jsonNumber;
+	using topo::jsonQuote;
+	size_t junctions = 0, deadEnds = 0;
+	for (const auto& n : r.graph.nodes)
+	{
+		if (n.degree >= 3)
+			junctions++;
+		if (n.degree == 1)
+			deadEnds++;
+	}
+	std::ostringstream o;
+	o << "{\n  \"input\": " << jsonQuote(r.input)
+	  << ",\n  \"format\": " << jsonQuote(r.format)
+	  << ",\n  \"partial\": " << (r.partial ? "true" : "false")
+	  << ",\n  \"error\": " << jsonQuote(r.error)
+	  << ",\n  \"objects\": " << r.objects << ",\n  \"scans\": " << r.scans
+	  << ",\n  \"empty_scans\": " << r.emptyScans
+	  << ",\n  \"nodes\": " << r.graph.nodes.size()
+	  << ",\n  \"edges\": " << r.graph.edges.size()
+	  << ",\n  \"junctions\": " << junctions
+	  << ",\n  \"dead_ends\": " << deadEnds
+	  << ",\n  \"revisits\": " << r.revisits
+	  << ",\n  \"rejected_hypotheses\": " << r.rejectedHypotheses
+	  << ",\n  \"unexplored_exits\": " << r.graph.countUnexploredExits()
+	  << ",\n  \"laser_us_per_scan_median\": "
+	  << jsonNumber(r.laserUsPerScanMedian)
+	  << ",\n  \"wall_time_s\": " << jsonNumber(r.wallTimeS)
+	  << ",\n  \"warning_count\": " << r.warningCount << ",\n  \"warnings\": [";
+	for (size_t i = 0; i < r.warnings.size(); i++)
+		o << (i ? ",\n    " : "\n    ") << jsonQuote(r.warnings[i]);
+	o << (r.warnings.empty() ? "]" : "\n  ]") << "\n}\n";
+	return o.str();
+}
+
+}  // namespace gvgmap::mapping

@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+#include <gvgmap/obs/readers.h>
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <fstream>
+
+#include "unittest_helpers.h"
+
+using gvgmap::obs::openInput;
+
+namespace
+{
+void writeText(const std::string& file, const std::string& text)
+{
+	std::ofstream f(file, std::ios::binary);
+	f << text;
+}
+}  // namespace
+
+TEST(openInput, choosesTheReaderByExtensionAndContent)
+{
+	gvgmap::obs::test::TempDir dir("open1");
+	const std::string carmenText = "ODOM 1 2 0.5 0 0 0 5.0 h 5.0\n";
+	writeText(dir.file("a.log"), carmenText);
+	writeText(dir.file("noext"), "# a comment\n" + carmenText);
+	{
+		mrpt::io::CFileGZOutputStream f(dir.file("b.log.gz"));
+		f.Write(carmenText.data(), carmenText.size());
+	}
+	for (const char* name : {"c.rawlog", "c.bin"})
+	{
+		mrpt::io::CFileGZOutputStream f(dir.file(name));
+		auto arch = mrpt::serialization::archiveFrom(f);
+		auto s = mrpt::obs::CObservation2DRangeScan::Create();
+		arch << *s;
+	}
+
+	for (const char* name : {"a.log", "b.log.gz", "noext"})
+	{
+		auto r = openInput(dir.file(name));
+		ASSERT_TRUE(r);
+		EXPECT_EQ(r->formatName(), "carmen") << name;
+		EXPECT_EQ(r->path(), dir.file(name));
+		gvgmap::obs::TInputItem it;
+		ASSERT_TRUE(r->next(it)) << name;
+		EXPECT_EQ(it.obs->sensorLabel, "ODOM");
+		EXPECT_FALSE(r->next(it));
+		EXPECT_EQ(r->itemsRead(), 1u);
+	}
+	for (const char* name : {"c.rawlog", "c.bin"})
+	{
+		auto r = openInput(dir.file(name));
+		ASSERT_TRUE(r);
+		EXPECT_EQ(r->formatName(), "rawlog") << name;
+		gvgmap::obs::TInputItem it;
+		ASSERT_TRUE(r->next(it)) << name;
+		EXPECT_TRUE(
+		    std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(
+		        it.obs));
+		EXPECT_FALSE(r->next(it));
+		EXPECT_FALSE(r->partial());
+	}
+}
+
+TEST(openInput, missingFileThrowsWithThePath)
+{
+	for (const std::string path :
+	     {"/nonexistent/x.rawlog", "/nonexistent/y.log.gz", "/nonexistent/z"})
+	{
+		try
+		{
+			openInput(path);
+			FAIL() << "no exception for " << path;
+		}
+		catch (const std::runtime_error& e)
+		{
+			EXPECT_EQ(
+			    std::string(e.what()), path + ": cannot open (no such file)");
+		}
+	}
+	gvgmap::obs::test::TempDir dir("open2");
+	EXPECT_THROW(openInput(dir.path().string()), std::runtime_error);
+}
+
+TEST(openInput, firstLine)
+{
+	EXPECT_EQ(gvgmap::obs::firstLine("abc  \ndef\n"), "abc");
+	EXPECT_EQ(gvgmap::obs::firstLine("one"), "one");
+	EXPECT_EQ(gvgmap::obs::firstLine(""), "");
+}
