@@ -14,9 +14,12 @@ int main(int argc, char** argv)
 	TCLAP::CmdLine cmd(
 	    "gvgmap-build: GVG map from a rawlog or CARMEN log", ' ', "0.1");
 	TCLAP::ValueArg<std::string> argIn(
-	    "i", "input", "rawlog, .log or .log.gz", true, "", "FILE", cmd);
+	    "i", "input", "rawlog, .log or .log.gz", false, "", "FILE", cmd);
 	TCLAP::ValueArg<std::string> argOut(
-	    "o", "out", "output folder", true, "", "DIR", cmd);
+	    "o", "out", "output folder", false, "", "DIR", cmd);
+	TCLAP::ValueArg<std::string> argDump(
+	    "", "write-config", "write every option with its default and exit",
+	    false, "", "FILE.ini", cmd);
 	TCLAP::ValueArg<std::string> argCfg(
 	    "c", "config", "ini file (config-ini/gvgmap-build.ini)", false, "",
 	    "FILE.ini", cmd);
@@ -35,6 +38,14 @@ int main(int argc, char** argv)
 	app.quiet = argQuiet.getValue();
 	try
 	{
+		if (argDump.isSet())
+		{
+			mrpt::config::CConfigFile out(argDump.getValue());
+			app.options.saveToConfigFile(out);
+			return 0;
+		}
+		if (!argIn.isSet() || !argOut.isSet())
+			throw std::runtime_error("--input FILE and --out DIR are required");
 		if (argCfg.isSet())
 		{
 			if (!std::filesystem::exists(argCfg.getValue()))

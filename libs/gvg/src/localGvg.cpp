@@ -20,6 +20,7 @@ void TLocalGvgOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(spur_length, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(spur_clearance_ratio, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(merge_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(point_spacing, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_range, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(visibility_margin, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(exit_direction_length, double, c, s);
@@ -39,6 +40,8 @@ void TLocalGvgOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    spur_clearance_ratio,
 	    "prune closed leaves shorter than this x their clearance drop");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    point_spacing, "[m] thinning of isolated returns");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    merge_distance, "[m] merge meet-points joined by a shorter branch");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
@@ -224,9 +227,16 @@ TLocalGvg computeLocalGvg(
 				i = static_cast<size_t>(-1);  // restart: indices moved
 				break;
 			}
+	// Isolated returns (clutter) thinned to one every point_spacing along
+	// the scan: denser points add Voronoi work, not obstacles.
+	TPoint2D lastKept(1e9, 1e9);
 	for (const auto& p : seg.isolatedPoints)
-		if ((p - sensor).norm() <= o.max_range)
+		if ((p - sensor).norm() <= o.max_range &&
+		    (p - lastKept).norm() >= o.point_spacing)
+		{
 			points.push_back(toInt(p));
+			lastKept = p;
+		}
 	// Points must not lie on segments nor repeat.
 	std::sort(
 	    points.begin(), points.end(),
@@ -278,6 +288,7 @@ TLocalGvg computeLocalGvg(
 	// 2. Graph of the kept GVG: accepted vertices + cut leaves.
 	TGraph g;
 	std::vector<int> vertexNode(vd.num_vertices(), -1);
+	std::vector<double> vertexClearance(vd.num_vertices(), 0);
 	{
 		size_t k = 0;
 		for (auto it = vd.vertices().begin(); it != vd.vertices().end();
@@ -286,17 +297,18 @@ TLocalGvg computeLocalGvg(
 			it->color(k);
 			const TPoint2D p = toMetres(it->x(), it->y());
 			const double c = siteDistance(*it->incident_edge()->cell(), p);
+			vertexClearance[k] = c;
 			if (c >= o.min_clearance && visible(p))
 				vertexNode[k] = g.addNode({p, c, false, false});
 		}
 	}
-	constexpr double kStep = 0.15;  // [m] sampling of edges for the checks
+	constexpr double kStep = 0.25;  // [m] sampling of edges for the checks
 	// Keeps the parts of the straight piece p0 -> p1 (a Voronoi edge) that
 	// are seen free with enough clearance; n0/n1 are the accepted nodes of
 	// its vertices (-1 if none). Cut ends become leaves, "open" when the cut
 	// is due to visibility (the GVG goes on out of sight).
 	auto addPiece = [&](const TPoint2D& p0, const TPoint2D& p1, int n0, int n1,
-	                    const bp::voronoi_edge<double>& e)
+	                    const bp::voronoi_edge<double>& e, bool singleRun)
 	{
 		const double L = (p1 - p0).norm();
 		const int steps = std::max(1, static_cast<int>(std::ceil(L / kStep)));
@@ -309,7 +321,11 @@ TLocalGvg computeLocalGvg(
 			const TPoint2D q = p0 + (p1 - p0) * (double(i) / steps);
 			const double c = std::min(
 			    siteDistance(*e.cell(), q), siteDistance(*e.twin()->cell(), q));
-			const bool vis = visible(q);
+			// Visibility only matters where the clearance is enough.
+			const bool vis = c >= o.min_clearance && visible(q);
+			const bool firstFails = i == 0 && !(n0 >= 0 || vis);
+			if (singleRun && firstFails)
+				return;
 			const bool ok = (i == 0 && n0 >= 0) || (i == steps && n1 >= 0) ||
 			                (vis && c >= o.min_clearance);
 			if (ok && runStart < 0)
@@ -325,6 +341,8 @@ TLocalGvg computeLocalGvg(
 				    {lastP, lastC, !vis && c >= o.min_clearance, true});
 				g.addEdge(runStart, leaf);
 				runStart = -1;
+				if (singleRun)
+					return;
 			}
 			prevVisibilityFail = !ok && !vis && c >= o.min_clearance;
 			lastP = q;
@@ -347,9 +365,14 @@ TLocalGvg computeLocalGvg(
 		const auto* v1 = e.vertex1();
 		if (v0 && v1)
 		{
+			// Clearance along a Voronoi edge (line or parabola) peaks at its
+			// ends: both ends too narrow, the whole edge is.
+			if (vertexClearance[v0->color()] < o.min_clearance &&
+			    vertexClearance[v1->color()] < o.min_clearance)
+				continue;
 			addPiece(
 			    toMetres(v0->x(), v0->y()), toMetres(v1->x(), v1->y()),
-			    vertexNode[v0->color()], vertexNode[v1->color()], e);
+			    vertexNode[v0->color()], vertexNode[v1->color()], e, false);
 			continue;
 		}
 		// Infinite edge: only between two point sites (Boost guarantees it).
@@ -367,7 +390,9 @@ TLocalGvg computeLocalGvg(
 		if (L < 1e-9)
 			continue;
 		const TPoint2D pv = toMetres(v->x(), v->y());
-		addPiece(pv, pv + d * (o.max_range / L), vertexNode[v->color()], -1, e);
+		addPiece(
+		    pv, pv + d * (o.max_range / L), vertexNode[v->color()], -1, e,
+		    true);  // beyond the sites' hull: one run at most
 	}
 
 	// 3. Prune closed short spurs, repeatedly.

@@ -38,6 +38,9 @@ struct TLocalGvgOptions : public mrpt::config::CLoadableOptions
 	double spur_clearance_ratio = 2.5;
 	/** [m] meet-points joined by a shorter branch are merged (0.8) */
 	double merge_distance = 0.8;
+	/** [m] isolated returns closer than this to the previous kept one are
+	 * dropped from the Voronoi input (0.1) */
+	double point_spacing = 0.1;
 	/** [m] obstacles farther than this are ignored (8.0) */
 	double max_range = 8.0;
 	/** [m] a point is "seen free" when nearer than the scan's range in its
