@@ -21,6 +21,7 @@ void TGvgBuilderOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(reject_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate_per_m, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(same_place_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate_max, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(exit_match_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_rotation_drift_deg, double, c, s);
@@ -55,6 +56,8 @@ void TGvgBuilderOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    reject_distance, "[m] unconfirmed tracks this far behind are rejected");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(revisit_gate, "[m] base re-visit gate");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    same_place_distance, "[m] nearer known meet-points are the same place");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    revisit_gate_per_m, "[m/m] gate growth with travel (drift)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(revisit_gate_max, "[m] gate cap");
@@ -272,6 +275,12 @@ double CGvgBuilder::alignExits(
     int& matched) const
 {
 	matched = 0;
+	// Heading drift the odometry can have accumulated since the last
+	// recognised node (3 sigma), capped.
+	const double maxDrift = std::min(
+	    m_opts.max_rotation_drift_deg * kDeg,
+	    3 * (m_opts.odo_sigma_yaw +
+	         m_opts.odo_sigma_yaw_per_m * m_travelSinceAnchor));
 	double bestRot = 0, bestErr = 1e9;
 	const double tol = m_opts.exit_match_deg * kDeg;
 	// Candidate rotations: every pairing of a seen and a known exit.
@@ -279,7 +288,7 @@ double CGvgBuilder::alignExits(
 		for (double k : known)
 		{
 			const double rot = angDiff(k, s);
-			if (std::abs(rot) > m_opts.max_rotation_drift_deg * kDeg)
+			if (std::abs(rot) > maxDrift)
 				continue;
 			int m = 0;
 			double err = 0, sum = 0;
@@ -306,11 +315,15 @@ double CGvgBuilder::alignExits(
 				if (bd < tol)
 					sum += bk;
 			}
-			if (m > matched || (m == matched && err < bestErr))
+			// Ties go to the smallest rotation: a symmetric meet-point (a
+			// crossing) matches every quarter turn, odometry drift is small.
+			const double refined = rot + (m > 0 ? sum / m : 0);
+			if (m > matched ||
+			    (m == matched && std::abs(refined) < std::abs(bestRot) - 1e-6))
 			{
 				matched = m;
 				bestErr = err;
-				bestRot = rot + (m > 0 ? sum / m : 0);  // refined
+				bestRot = refined;
 			}
 		}
 	return bestRot;
@@ -367,7 +380,10 @@ void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 		const double d = std::hypot(n.pose.x - pos.x, n.pose.y - pos.y);
 		if (d > gate)
 			continue;
-		if (std::abs(int(n.degree) - int(seen.degree)) > 1)
+		// Nearer than same_place_distance it is the same place whatever
+		// the local views say (two meet-points cannot be that close).
+		const bool samePlace = d < m_opts.same_place_distance;
+		if (!samePlace && std::abs(int(n.degree) - int(seen.degree)) > 1)
 			continue;
 		std::vector<double> known;
 		for (const auto& e : n.exits)
@@ -376,7 +392,7 @@ void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 		const double rot = alignExits(exits, known, matched);
 		const int needed =
 		    std::max(1, int(std::min(exits.size(), known.size())) - 1);
-		if (matched < needed)
+		if (!samePlace && matched < needed)
 			continue;
 		double score = -d / gate + 0.3 * matched -
 		               0.3 * std::abs(int(n.degree) - int(seen.degree));

@@ -3,6 +3,7 @@
 #include <mrpt/core/exceptions.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -45,6 +46,81 @@ void TScanFilterOptions::saveToConfigFile(
 	    "sensor-frame bearing intervals [deg] to ignore (pairs)");
 }
 
+namespace
+{
+/** Per-beam geometry of one scan layout, computed once and reused while the
+ * layout stays the same (every scan of a log, in practice): the beam angle
+ * of getScanAngle() with its cosine and sine, and the robot-frame bearing of
+ * the beam. The angles depend only on (beam count, aperture, rightToLeft),
+ * the bearings also on the rotation of the sensor pose, which is why those
+ * entries form the key. This removes the 2 out-of-line calls, sin, cos and
+ * atan2 per beam that dominated filterScan(). */
+struct TBeamTable
+{
+	size_t n = 0;
+	float aperture = 0;
+	bool rightToLeft = true;
+	double r00 = 0, r01 = 0, r10 = 0, r11 = 0;  //!< sensor rotation (x, y)
+
+	std::vector<double> angle, cosA, sinA, bearing;
+
+	bool matches(
+	    const mrpt::obs::CObservation2DRangeScan& scan,
+	    const mrpt::math::CMatrixDouble33& R) const
+	{
+		return n == scan.getScanSize() && aperture == scan.aperture &&
+		       rightToLeft == scan.rightToLeft && r00 == R(0, 0) &&
+		       r01 == R(0, 1) && r10 == R(1, 0) && r11 == R(1, 1);
+	}
+
+	void build(
+	    const mrpt::obs::CObservation2DRangeScan& scan,
+	    const mrpt::math::CMatrixDouble33& R)
+	{
+		n = scan.getScanSize();
+		aperture = scan.aperture;
+		rightToLeft = scan.rightToLeft;
+		r00 = R(0, 0);
+		r01 = R(0, 1);
+		r10 = R(1, 0);
+		r11 = R(1, 1);
+		angle.resize(n);
+		cosA.resize(n);
+		sinA.resize(n);
+		bearing.resize(n);
+		for (size_t i = 0; i < n; i++)
+		{
+			angle[i] = scan.getScanAngle(i);
+			cosA[i] = std::cos(angle[i]);
+			sinA[i] = std::sin(angle[i]);
+			// The bearing of a return does not depend on its range: that of
+			// the beam direction, rotated into the robot frame (any pose,
+			// upside-down mountings included).
+			bearing[i] = std::atan2(
+			    r10 * cosA[i] + r11 * sinA[i], r00 * cosA[i] + r01 * sinA[i]);
+		}
+	}
+};
+
+/** The table for `scan`, from a small per-thread cache (a few lasers with
+ * different layouts may alternate). */
+const TBeamTable& beamTableFor(
+    const mrpt::obs::CObservation2DRangeScan& scan,
+    const mrpt::math::CMatrixDouble33& R)
+{
+	constexpr size_t kSlots = 4;
+	thread_local std::array<TBeamTable, kSlots> cache;
+	thread_local size_t nextSlot = 0;
+	for (const auto& t : cache)
+		if (!t.angle.empty() && t.matches(scan, R))
+			return t;
+	auto& t = cache[nextSlot];
+	nextSlot = (nextSlot + 1) % kSlots;
+	t.build(scan, R);
+	return t;
+}
+}  // namespace
+
 TFilteredScan filterScan(
     const mrpt::obs::CObservation2DRangeScan& scan,
     const TScanFilterOptions& opts)
@@ -62,11 +138,14 @@ TFilteredScan filterScan(
 		maxR = std::min(maxR, opts.max_use_range);
 	out.points.reserve(n);
 	out.freeRange.assign(n, 0.0f);
+	if (n == 0)
+		return out;
+	const auto& R = sp.getRotationMatrix();
+	const TBeamTable& beams = beamTableFor(scan, R);
 	auto bearingOf = [&](size_t i)
 	{
 		double gx, gy, gz;
-		const double a = scan.getScanAngle(i);
-		sp.composePoint(std::cos(a), std::sin(a), 0.0, gx, gy, gz);
+		sp.composePoint(beams.cosA[i], beams.sinA[i], 0.0, gx, gy, gz);
 		return std::atan2(gy - out.sensorY, gx - out.sensorX);
 	};
 	if (n >= 2)
@@ -75,10 +154,14 @@ TFilteredScan filterScan(
 		out.beamStep =
 		    std::remainder(bearingOf(1) - out.firstBeamBearing, 2 * M_PI);
 	}
+	const double r02 = R(0, 2), r12 = R(1, 2), lz = 0.0;
+	// getScanRange(i) is an out-of-line call with a bounds check; the ranges
+	// are contiguous (a std::vector), so read them through a pointer.
+	const float* ranges = &scan.getScanRange(0);
 	for (size_t i = 0; i < n; i++)
 	{
-		const double r = scan.getScanRange(i);
-		const double a = scan.getScanAngle(i);
+		const double r = ranges[i];
+		const double a = beams.angle[i];
 		bool excluded = false;
 		for (const auto& z : opts.exclusion_zones)
 			if (a >= z.first && a <= z.second)
@@ -94,15 +177,16 @@ TFilteredScan filterScan(
 			continue;
 		}
 		out.freeRange[i] = static_cast<float>(r);
-		// Full 3D sensor pose: handles upside-down (roll = pi) mountings.
-		double gx, gy, gz;
-		sp.composePoint(r * std::cos(a), r * std::sin(a), 0.0, gx, gy, gz);
+		// Full 3D sensor pose (handles upside-down, roll = pi, mountings):
+		// the very operations of CPose3D::composePoint(lx, ly, 0), so that
+		// the points are bit-identical to it.
+		const double lx = r * beams.cosA[i], ly = r * beams.sinA[i];
 		TScanPoint p;
-		p.x = gx;
-		p.y = gy;
+		p.x = R(0, 0) * lx + R(0, 1) * ly + r02 * lz + out.sensorX;
+		p.y = R(1, 0) * lx + R(1, 1) * ly + r12 * lz + out.sensorY;
 		p.range = r;
 		p.beam = static_cast<int>(i);
-		p.angle = std::atan2(gy - out.sensorY, gx - out.sensorX);
+		p.angle = beams.bearing[i];
 		out.points.push_back(p);
 	}
 	// Beam order -> increasing bearing (rightToLeft=false or an upside-down

@@ -1,5 +1,6 @@
 #include <gvgmap/laser/segmentation.h>
 #include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/core/bits_math.h>
 #include <mrpt/core/exceptions.h>
 
 #include <cmath>
@@ -48,52 +49,82 @@ void TSegmentationOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(sigma_floor, "[m] min per-point noise");
 }
 
-TLineSegment fitSegment(
-    const std::vector<TScanPoint>& pts, size_t first, size_t last,
-    double sigmaFloor)
+namespace
+{
+/** The total-least-squares line through points [first, last] and its sum of
+ * squared orthogonal residuals: the part of fitSegment() that the merge test
+ * of split-and-merge needs (no covariance, no end points). */
+struct TLineFit
+{
+	double mx = 0, my = 0;  //!< centroid
+	double theta = 0, rho = 0, c = 0, s = 0;
+	double ss = 0;  //!< sum of squared residuals
+};
+
+TLineFit fitLine(const std::vector<TScanPoint>& pts, size_t first, size_t last)
 {
 	const size_t n = last - first + 1;
-	double mx = 0, my = 0;
+	TLineFit f;
 	for (size_t i = first; i <= last; i++)
 	{
-		mx += pts[i].x;
-		my += pts[i].y;
+		f.mx += pts[i].x;
+		f.my += pts[i].y;
 	}
-	mx /= n;
-	my /= n;
+	f.mx /= n;
+	f.my /= n;
 	double sxx = 0, syy = 0, sxy = 0;
 	for (size_t i = first; i <= last; i++)
 	{
-		const double dx = pts[i].x - mx, dy = pts[i].y - my;
+		const double dx = pts[i].x - f.mx, dy = pts[i].y - f.my;
 		sxx += dx * dx;
 		syy += dy * dy;
 		sxy += dx * dy;
 	}
 	// Normal direction minimising the orthogonal residuals.
-	double theta = 0.5 * std::atan2(-2 * sxy, syy - sxx);
-	double rho = mx * std::cos(theta) + my * std::sin(theta);
-	if (rho < 0)
+	f.theta = 0.5 * std::atan2(-2 * sxy, syy - sxx);
+	f.rho = f.mx * std::cos(f.theta) + f.my * std::sin(f.theta);
+	if (f.rho < 0)
 	{
-		rho = -rho;
-		theta += M_PI;
+		f.rho = -f.rho;
+		f.theta += M_PI;
 	}
-	theta = std::remainder(theta, 2 * M_PI);
-	const double c = std::cos(theta), s = std::sin(theta);
-	// Along-line coordinate (direction u = (-s, c)).
-	double ss = 0, tAlong2 = 0;
+	f.theta = std::remainder(f.theta, 2 * M_PI);
+	f.c = std::cos(f.theta);
+	f.s = std::sin(f.theta);
 	for (size_t i = first; i <= last; i++)
 	{
-		const double r = pts[i].x * c + pts[i].y * s - rho;
-		ss += r * r;
+		const double r = pts[i].x * f.c + pts[i].y * f.s - f.rho;
+		f.ss += r * r;
+	}
+	return f;
+}
+
+double fitRmse(const std::vector<TScanPoint>& pts, size_t first, size_t last)
+{
+	return std::sqrt(fitLine(pts, first, last).ss / (last - first + 1));
+}
+}  // namespace
+
+TLineSegment fitSegment(
+    const std::vector<TScanPoint>& pts, size_t first, size_t last,
+    double sigmaFloor)
+{
+	const size_t n = last - first + 1;
+	const TLineFit f = fitLine(pts, first, last);
+	const double mx = f.mx, my = f.my, c = f.c, s = f.s, rho = f.rho;
+	// Along-line coordinate (direction u = (-s, c)).
+	double tAlong2 = 0;
+	for (size_t i = first; i <= last; i++)
+	{
 		const double t = -(pts[i].x - mx) * s + (pts[i].y - my) * c;
 		tAlong2 += t * t;
 	}
 	TLineSegment seg;
-	seg.theta = theta;
+	seg.theta = f.theta;
 	seg.rho = rho;
-	seg.rmse = std::sqrt(ss / n);
+	seg.rmse = std::sqrt(f.ss / n);
 	const double sigma2 =
-	    std::max(sigmaFloor * sigmaFloor, n > 2 ? ss / (n - 2) : 0.0);
+	    std::max(sigmaFloor * sigmaFloor, n > 2 ? f.ss / (n - 2) : 0.0);
 	const double varTheta = sigma2 / std::max(tAlong2, 1e-9);
 	const double tc = -mx * s + my * c;  // centroid along the line
 	seg.cov(0, 0) = varTheta;
@@ -113,10 +144,19 @@ TLineSegment fitSegment(
 
 namespace
 {
-bool intersectLines(const TLineSegment& a, const TLineSegment& b, TPoint2D& x)
+/** cos and sin of a segment's normal direction, computed once per segment
+ * for the end-point tests (they were recomputed at every test). */
+struct TNormal
 {
-	const double ca = std::cos(a.theta), sa = std::sin(a.theta);
-	const double cb = std::cos(b.theta), sb = std::sin(b.theta);
+	double c = 1, s = 0;
+};
+
+bool intersectLines(
+    const TLineSegment& a, const TNormal& na, const TLineSegment& b,
+    const TNormal& nb, TPoint2D& x)
+{
+	const double ca = na.c, sa = na.s;
+	const double cb = nb.c, sb = nb.s;
 	const double det = ca * sb - sa * cb;
 	if (std::abs(det) < 0.2)
 		return false;  // nearly parallel: no corner
@@ -125,28 +165,61 @@ bool intersectLines(const TLineSegment& a, const TLineSegment& b, TPoint2D& x)
 	return true;
 }
 
+/** std::hypot(dx, dy) > lim. The squared norm decides, except within a
+ * relative 1e-9 of lim^2 (far above the rounding errors of either side)
+ * where hypot() is called: same answer, without a hypot() per point. */
+bool longerThan(double dx, double dy, double lim)
+{
+	const double d2 = dx * dx + dy * dy, lim2 = lim * lim;
+	if (d2 > lim2 * (1 + 1e-9))
+		return true;
+	if (d2 < lim2 * (1 - 1e-9))
+		return false;
+	return std::hypot(dx, dy) > lim;
+}
+
 struct TSpan
 {
 	size_t first, last;
 };
 
-double chordDistance(
-    const TScanPoint& a, const TScanPoint& b, const TScanPoint& p)
+/** Distance of points to the chord a-b. Its length is computed once per
+ * chord, not once per point. */
+class CChord
 {
-	const double dx = b.x - a.x, dy = b.y - a.y;
-	const double L = std::hypot(dx, dy);
-	if (L < 1e-9)
-		return std::hypot(p.x - a.x, p.y - a.y);
-	return std::abs((p.x - a.x) * dy - (p.y - a.y) * dx) / L;
-}
+public:
+	CChord(const TScanPoint& a, const TScanPoint& b)
+	    : m_a(a), m_dx(b.x - a.x), m_dy(b.y - a.y), m_L(std::hypot(m_dx, m_dy))
+	{
+	}
+	double distance(const TScanPoint& p) const
+	{
+		if (m_L < 1e-9)
+			return std::hypot(p.x - m_a.x, p.y - m_a.y);
+		return std::abs((p.x - m_a.x) * m_dy - (p.y - m_a.y) * m_dx) / m_L;
+	}
+
+private:
+	const TScanPoint& m_a;
+	double m_dx, m_dy, m_L;
+};
+
+/** Work vectors of splitCluster(), kept across clusters (no allocation per
+ * cluster). */
+struct TSplitBuffers
+{
+	std::vector<TSpan> stack, done, merged;
+};
 
 // Iterative end-point fit over one cluster (explicit stack: no recursion).
 void splitCluster(
     const std::vector<TScanPoint>& pts, TSpan cl, const TSegmentationOptions& o,
-    std::vector<TSpan>& out)
+    TSplitBuffers& buf, std::vector<TSpan>& out)
 {
-	std::vector<TSpan> stack{cl};
-	std::vector<TSpan> done;
+	auto& stack = buf.stack;
+	auto& done = buf.done;
+	stack.assign(1, cl);
+	done.clear();
 	while (!stack.empty())
 	{
 		const TSpan s = stack.back();
@@ -156,11 +229,12 @@ void splitCluster(
 			done.push_back(s);
 			continue;
 		}
+		const CChord chord(pts[s.first], pts[s.last]);
 		double worst = -1;
 		size_t worstIdx = s.first;
 		for (size_t i = s.first + 1; i < s.last; i++)
 		{
-			const double d = chordDistance(pts[s.first], pts[s.last], pts[i]);
+			const double d = chord.distance(pts[i]);
 			const double tol =
 			    o.split_distance + o.split_distance_per_m * pts[i].range;
 			if (d - tol > worst)
@@ -179,18 +253,15 @@ void splitCluster(
 			done.push_back(s);
 	}
 	// Merge consecutive spans (sharing their split point) fitting one line.
-	std::vector<TSpan> merged;
+	auto& merged = buf.merged;
+	merged.clear();
 	for (const auto& s : done)
 	{
-		if (!merged.empty() && merged.back().last == s.first)
+		if (!merged.empty() && merged.back().last == s.first &&
+		    fitRmse(pts, merged.back().first, s.last) < o.merge_rmse)
 		{
-			const auto f =
-			    fitSegment(pts, merged.back().first, s.last, o.sigma_floor);
-			if (f.rmse < o.merge_rmse)
-			{
-				merged.back().last = s.last;
-				continue;
-			}
+			merged.back().last = s.last;
+			continue;
 		}
 		merged.push_back(s);
 	}
@@ -229,11 +300,11 @@ TSegmentation segmentScan(
 		{
 			const auto& a = pts[i - 1];
 			const auto& b = pts[i];
-			const double d = std::hypot(b.x - a.x, b.y - a.y);
 			const double lim = std::max(
 			    o.break_distance,
 			    o.break_angle_factor * std::min(a.range, b.range) * beamStep);
-			brk = d > lim || std::abs(b.beam - a.beam) > 2;
+			brk = std::abs(b.beam - a.beam) > 2 ||
+			      longerThan(b.x - a.x, b.y - a.y, lim);
 		}
 		if (brk)
 		{
@@ -244,58 +315,76 @@ TSegmentation segmentScan(
 
 	// 2. Split and merge.
 	std::vector<TSpan> spans;
+	TSplitBuffers buf;
 	for (const auto& c : clusters)
-		splitCluster(pts, c, o, spans);
+		splitCluster(pts, c, o, buf, spans);
 
 	// 3. Refit and keep long enough segments.
 	std::vector<bool> used(pts.size(), false);
+	size_t numUsed = 0;
+	res.segments.reserve(spans.size());
 	for (const auto& s : spans)
 	{
 		if (s.last < s.first || s.last - s.first + 1 < o.min_points)
+			continue;
+		// The end points are projections of the first and last points onto
+		// the line, hence no farther apart than them: a span shorter than
+		// min_length (beyond rounding) needs no fit to be dropped.
+		const double chordLength = std::sqrt(
+		    mrpt::square(pts[s.last].x - pts[s.first].x) +
+		    mrpt::square(pts[s.last].y - pts[s.first].y));
+		if (chordLength < o.min_length - 1e-9)
 			continue;
 		auto seg = fitSegment(pts, s.first, s.last, o.sigma_floor);
 		if (seg.length() < o.min_length)
 			continue;
 		for (size_t i = s.first; i <= s.last; i++)
 			used[i] = true;
+		numUsed += s.last - s.first + 1;
 		res.segments.push_back(seg);
 	}
+	res.isolatedPoints.reserve(pts.size() - numUsed);
 	for (size_t i = 0; i < pts.size(); i++)
 		if (!used[i])
 			res.isolatedPoints.emplace_back(pts[i].x, pts[i].y);
 
 	// 4. End-point reliability from the neighbouring returns.
-	const auto& segs_ = res.segments;
-	size_t k_ = 0;
+	const auto& segs = res.segments;
+	std::vector<TNormal> normals(segs.size());
+	for (size_t k = 0; k < segs.size(); k++)
+		normals[k] = {std::cos(segs[k].theta), std::sin(segs[k].theta)};
 	// A farther next return lying on the line's extension means the surface
 	// goes on, only sampled too sparsely at grazing incidence: not an end.
-	auto grazing = [&](const TLineSegment& s, size_t idx, int dir)
+	auto grazing = [&](size_t k, size_t idx, int dir)
 	{
 		const long j = static_cast<long>(idx) + dir;
 		if (j < 0 || j >= static_cast<long>(pts.size()))
 			return false;
-		const TPoint2D q(pts[j].x, pts[j].y);
+		// TLineSegment::signedDistance() with the cached cos and sin.
+		const double dist =
+		    pts[j].x * normals[k].c + pts[j].y * normals[k].s - segs[k].rho;
 		return pts[j].range > pts[idx].range &&
-		       std::abs(s.signedDistance(q)) < 3 * o.split_distance;
+		       std::abs(dist) < 3 * o.split_distance;
 	};
-	auto endType = [&](size_t idx, int dir, const mrpt::math::TPoint2D& endPt,
-	                   const TLineSegment* neighbour,
-	                   const mrpt::math::TPoint2D* neighbourEnd)
+	// End of segment k at scan point idx, looking in direction dir; nb: the
+	// neighbouring segment on that side (-1: none) and its facing end.
+	auto endType = [&](size_t k, size_t idx, int dir, const TPoint2D& endPt,
+	                   long nb, const TPoint2D& nbEnd)
 	{
 		const long j = static_cast<long>(idx) + dir;
 		if (j < 0 || j >= static_cast<long>(pts.size()))
 			return TEndpointType::Open;
-		if (neighbour && neighbourEnd)
+		if (nb >= 0)
 		{
-			if ((*neighbourEnd - endPt).norm() < o.corner_distance)
+			if ((nbEnd - endPt).norm() < o.corner_distance)
 				return TEndpointType::Real;
 			// Corner seen at grazing incidence: the two lines meet close to
 			// both ends (tolerance grows with the beam spacing).
 			TPoint2D x;
 			const double tol =
 			    o.corner_distance + 4 * pts[idx].range * beamStep;
-			if (intersectLines(segs_[k_], *neighbour, x) &&
-			    (x - endPt).norm() < tol && (x - *neighbourEnd).norm() < tol)
+			if (intersectLines(segs[k], normals[k], segs[nb], normals[nb], x) &&
+			    (x - endPt).norm() < tol && (x - nbEnd).norm() < tol)
 				return TEndpointType::Real;
 		}
 		const auto& a = pts[idx];
@@ -304,23 +393,22 @@ TSegmentation segmentScan(
 			return TEndpointType::Open;
 		if (b.range < a.range - o.occlusion_jump)
 			return TEndpointType::Occluded;
-		if (grazing(segs_[k_], idx, dir))
+		if (grazing(k, idx, dir))
 			return TEndpointType::Open;
 		return TEndpointType::Real;
 	};
 
-	auto& segs = res.segments;
-	for (size_t k = 0; k < segs.size(); k++)
+	auto& out = res.segments;
+	for (size_t k = 0; k < out.size(); k++)
 	{
-		k_ = k;
-		const TLineSegment* prev = k > 0 ? &segs[k - 1] : nullptr;
-		const TLineSegment* next = k + 1 < segs.size() ? &segs[k + 1] : nullptr;
-		segs[k].end0 = endType(
-		    segs[k].firstPoint, -1, segs[k].p0, prev,
-		    prev ? &prev->p1 : nullptr);
-		segs[k].end1 = endType(
-		    segs[k].lastPoint, +1, segs[k].p1, next,
-		    next ? &next->p0 : nullptr);
+		const long prev = static_cast<long>(k) - 1;
+		const long next = k + 1 < out.size() ? static_cast<long>(k) + 1 : -1;
+		out[k].end0 = endType(
+		    k, out[k].firstPoint, -1, out[k].p0, prev,
+		    prev >= 0 ? out[prev].p1 : out[k].p0);
+		out[k].end1 = endType(
+		    k, out[k].lastPoint, +1, out[k].p1, next,
+		    next >= 0 ? out[next].p0 : out[k].p1);
 	}
 	return res;
 }

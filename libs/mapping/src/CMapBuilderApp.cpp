@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace gvgmap::mapping
@@ -28,6 +29,7 @@ void TMapBuildOptions::loadFromConfigFile(
     const mrpt::config::CConfigFileBase& c)
 {
 	scans.loadFromConfigFile(c);
+	icp.loadFromConfigFile(c, "icp_odometry");
 	builder.loadFromConfigFile(c, "gvg_builder");
 	layout.loadFromConfigFile(c, "layout");
 	const std::string s = "output";
@@ -44,6 +46,7 @@ void TMapBuildOptions::loadFromConfigFile(
 void TMapBuildOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
 {
 	scans.saveToConfigFile(c);
+	icp.saveToConfigFile(c, "icp_odometry");
 	builder.saveToConfigFile(c, "gvg_builder");
 	layout.saveToConfigFile(c, "layout");
 	const std::string s = "output";
@@ -154,6 +157,8 @@ TMapBuildResult CMapBuilderApp::run(
 		    std::make_unique<CAnnotatedRawlogWriter>(dir + "annotated.rawlog");
 
 	CScanProcessor processor(options.scans);
+	std::optional<CIcpOdometry> icp;  // made at the first scan: mode auto
+	CPose2D corrected;                // odometry corrected by scan matching
 	gvg::CGvgBuilder builder(options.builder);
 	TScanResult sr;
 	CPose2D odo, odoAtLastScan;
@@ -207,12 +212,17 @@ TMapBuildResult CMapBuilderApp::run(
 			    where + ": odometry jump of " + std::to_string(inc.norm()) +
 			    " m: path broken");
 			processor.reset();
+			icp->reset();
 		}
+		if (!icp)
+			icp.emplace(options.icp, it.hasTruth);
+		const CPose2D step = icp->correct(*scan, inc);
+		corrected = haveScan ? corrected + step : odo;
 		scanClock.Tic();
-		processor.process(*scan, inc, sr);
+		processor.process(*scan, step, sr);
 		gvg::TBuilderInput in;
 		in.timestamp = mrpt::Clock::toDouble(scan->timestamp);
-		in.odometry = odo;
+		in.odometry = corrected;
 		in.localGvg = &sr.localGvg;
 		in.corridor = &sr.features.corridor;
 		if (it.hasTruth)
@@ -248,7 +258,7 @@ TMapBuildResult CMapBuilderApp::run(
 		}
 
 		TScanRecord rec;
-		rec.odometry = odo;
+		rec.odometry = corrected;
 		rec.anchor = builder.anchorNode();
 		rec.anchorFrame = builder.anchorFrame();
 		if (res.scans % options.render_every_n_scans == 0)
@@ -293,6 +303,8 @@ TMapBuildResult CMapBuilderApp::run(
 	gvg::optimizeLayout(res.graph, options.layout);
 	res.revisits = builder.revisits();
 	res.rejectedHypotheses = builder.rejectedTracks();
+	res.icpAccepted = icp ? icp->accepted() : 0;
+	res.icpRejected = icp ? icp->rejected() : 0;
 	topo::TMapRenderData render;
 	for (const auto& r : records)
 	{
@@ -356,6 +368,8 @@ std::string reportToJson(const TMapBuildResult& r)
 	  << ",\n  \"dead_ends\": " << deadEnds
 	  << ",\n  \"revisits\": " << r.revisits
 	  << ",\n  \"rejected_hypotheses\": " << r.rejectedHypotheses
+	  << ",\n  \"icp_accepted\": " << r.icpAccepted
+	  << ",\n  \"icp_rejected\": " << r.icpRejected
 	  << ",\n  \"unexplored_exits\": " << r.graph.countUnexploredExits()
 	  << ",\n  \"laser_us_per_scan_median\": "
 	  << jsonNumber(r.laserUsPerScanMedian)

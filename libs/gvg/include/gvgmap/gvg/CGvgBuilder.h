@@ -37,8 +37,9 @@ namespace gvgmap::gvg
 struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 {
 	/** [m] observations farther from the robot are ignored: the hypothesis
-	 * horizon of the paper, "typically about 5 m" (5.0) */
-	double max_observation_range = 5.0;
+	 * horizon of the paper, "typically about 5 m" (4.0 m: nearer views are more
+	 * accurate) */
+	double max_observation_range = 4.0;
 	/** [m] an observation this close to a track supports it (0.8) */
 	double track_match_distance = 0.8;
 	uint32_t min_observations = 3;  //!< to confirm a track (3)
@@ -49,14 +50,18 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	double reject_distance = 4.0;
 	/** [m] base re-visit gate (1.5) */
 	double revisit_gate = 1.5;
+	/** [m] a known meet-point nearer than this (odometry frame) is the same
+	 * place, whatever the degree and exits seen now (1.0) */
+	double same_place_distance = 1.0;
 	/** [m/m] gate growth per metre travelled since the last recognised
-	 * node: odometry drift (0.05) */
-	double revisit_gate_per_m = 0.05;
-	/** [m] cap of the gate (6.0) */
-	double revisit_gate_max = 6.0;
+	 * node: odometry drift (0.02) */
+	double revisit_gate_per_m = 0.02;
+	/** [m] cap of the gate (4.0) */
+	double revisit_gate_max = 4.0;
 	/** [deg] exit bearings agreeing within this match (30) */
 	double exit_match_deg = 30;
-	/** [deg] largest rotation drift searched when aligning exits (45) */
+	/** [deg] largest rotation drift searched when aligning exits; the
+	 * search is also bounded by 3 sigma of the odometry yaw model (45) */
 	double max_rotation_drift_deg = 45;
 	/** [deg] an exit ahead of the arrival direction within this is
 	 * "straight on" for the meet-point type (40) */
@@ -68,7 +73,7 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	/** odometry noise: sigma_xy = a + b * distance (0.05, 0.05 / m) */
 	double odo_sigma_xy = 0.05, odo_sigma_xy_per_m = 0.05;
 	/** odometry noise: sigma_yaw = a + b * distance [rad, rad/m] */
-	double odo_sigma_yaw = 0.01, odo_sigma_yaw_per_m = 0.01;
+	double odo_sigma_yaw = 0.02, odo_sigma_yaw_per_m = 0.005;
 	/** [m] polyline points are kept every this much travel (0.2) */
 	double polyline_step = 0.2;
 

@@ -30,9 +30,9 @@ struct TLocalGvgOptions : public mrpt::config::CLoadableOptions
 {
 	/** [m] free space narrower than 2x this is not part of the GVG: the
 	 * robot cannot go there (default 0.35) */
-	double min_clearance = 0.35;
-	/** [m] closed leaf branches shorter than this are pruned (0.8) */
-	double spur_length = 0.8;
+	double min_clearance = 0.45;
+	/** [m] closed leaf branches shorter than this are pruned (0.6) */
+	double spur_length = 0.6;
 	/** closed leaf branches shorter than this times the clearance they lose
 	 * (junction - leaf) run into a corner: pruned (2.5) */
 	double spur_clearance_ratio = 2.5;

@@ -16,6 +16,7 @@
 
 #include <gvgmap/gvg/CGvgBuilder.h>
 #include <gvgmap/gvg/layout.h>
+#include <gvgmap/mapping/CIcpOdometry.h>
 #include <gvgmap/mapping/CScanProcessor.h>
 #include <gvgmap/topo/render.h>
 
@@ -28,6 +29,7 @@ namespace gvgmap::mapping
 struct TMapBuildOptions
 {
 	TScanProcessorOptions scans;
+	CIcpOdometry::TOptions icp;       //!< section [icp_odometry]
 	gvg::TGvgBuilderOptions builder;  //!< section [gvg_builder]
 	gvg::TLayoutOptions layout;       //!< section [layout]
 	// Section [output]:
@@ -56,6 +58,7 @@ struct TMapBuildResult
 	double laserUsPerScanMedian = 0;  //!< front-end + GVG update [us]
 	double wallTimeS = 0;
 	size_t revisits = 0, rejectedHypotheses = 0;
+	size_t icpAccepted = 0, icpRejected = 0;
 	std::vector<mrpt::math::TPose2D> trajectory;       //!< map frame
 	std::vector<mrpt::math::TPose2D> truthTrajectory;  //!< when known
 };

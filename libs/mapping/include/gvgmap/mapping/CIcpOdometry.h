@@ -1,0 +1,65 @@
+/* gvgmap: scan-matching correction of wheel odometry (MRPT's CICP,
+ * scan-to-scan with the odometry increment as the initial guess). Wheel
+ * slip makes the heading drift; re-visit recognition needs a small drift to
+ * keep its gate small in a dense network of junctions. Falls back to the
+ * raw increment when the match is poor (goodness below min_goodness). */
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/poses/CPose2D.h>
+
+#include <optional>
+
+namespace gvgmap::mapping
+{
+class CIcpOdometry
+{
+public:
+	struct TOptions : public mrpt::config::CLoadableOptions
+	{
+		/** "auto": on unless the input carries corrected (true) poses, whose
+		 * odometry needs no correction (CARMEN corrected logs); "on"; "off" */
+		std::string mode = "auto";
+		double min_goodness = 0.6;       //!< [0,1] accept matches above (0.6)
+		double max_correction = 0.5;     //!< [m] larger corrections rejected
+		double max_correction_deg = 10;  //!< [deg] idem for the heading
+		uint32_t max_iterations = 40;    //!< ICP iterations (40)
+		double threshold_dist = 0.4;     //!< [m] ICP pairing distance (0.4)
+		double threshold_ang_deg = 2;    //!< [deg] ICP angular pairing (2)
+
+		void loadFromConfigFile(
+		    const mrpt::config::CConfigFileBase& c,
+		    const std::string& section) override;
+		void saveToConfigFile(
+		    mrpt::config::CConfigFileBase& c,
+		    const std::string& section) const override;
+	};
+
+	/** inputHasTruth: the input gives corrected poses (see mode "auto"). */
+	CIcpOdometry(const TOptions& o, bool inputHasTruth)
+	    : m_opts(o),
+	      m_enabled(o.mode == "on" || (o.mode == "auto" && !inputHasTruth))
+	{
+	}
+	bool enabled() const { return m_enabled; }
+
+	/** Corrected robot motion since the previous scan (previous robot
+	 * frame), given the odometry's. The first scan returns `odometryIncrement`.
+	 */
+	mrpt::poses::CPose2D correct(
+	    const mrpt::obs::CObservation2DRangeScan& scan,
+	    const mrpt::poses::CPose2D& odometryIncrement);
+	void reset() { m_prev.reset(); }
+	size_t accepted() const { return m_accepted; }
+	size_t rejected() const { return m_rejected; }
+
+private:
+	TOptions m_opts;
+	bool m_enabled;
+	std::optional<mrpt::maps::CSimplePointsMap> m_prev;
+	size_t m_accepted = 0, m_rejected = 0;
+};
+
+}  // namespace gvgmap::mapping
