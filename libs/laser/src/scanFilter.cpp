@@ -15,7 +15,9 @@ void TScanFilterOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(min_range, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_range_margin, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_use_range, double, c, s);
-	const std::string zones = c.read_string(s, "exclusion_zones_deg", "");
+	// MRPT 2.5.8 reads "key = // comment" as the comment: cut it.
+	std::string zones = c.read_string(s, "exclusion_zones_deg", "");
+	zones = zones.substr(0, zones.find("//"));
 	std::istringstream is(zones);
 	std::vector<double> v;
 	for (double a; is >> a;)

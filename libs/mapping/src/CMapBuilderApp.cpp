@@ -11,6 +11,7 @@
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/system/CTicTac.h>
+#include <mrpt/system/string_utils.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -33,7 +34,10 @@ void TMapBuildOptions::loadFromConfigFile(
 	builder.loadFromConfigFile(c, "gvg_builder");
 	layout.loadFromConfigFile(c, "layout");
 	const std::string s = "output";
-	MRPT_LOAD_CONFIG_VAR(laser_label, string, c, s);
+	// MRPT 2.5.8 reads "key = // comment" as the comment: an empty value
+	// written with a comment must stay empty.
+	laser_label = c.read_string(s, "laser_label", laser_label);
+	laser_label = mrpt::system::trim(laser_label.substr(0, laser_label.find("//")));
 	MRPT_LOAD_CONFIG_VAR(render_every_n_scans, uint64_t, c, s);
 	MRPT_LOAD_CONFIG_VAR(render_every_n_points, uint64_t, c, s);
 	MRPT_LOAD_CONFIG_VAR(png_resolution, double, c, s);
