@@ -48,8 +48,8 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	/** [m] unconfirmed tracks are dropped once the robot is this far past
 	 * them (4.0) */
 	double reject_distance = 4.0;
-	/** [m] base re-visit gate (1.5) */
-	double revisit_gate = 1.5;
+	/** [m] base re-visit gate (1.0) */
+	double revisit_gate = 1.0;
 	/** [m] a known meet-point nearer than this (odometry frame) is the same
 	 * place, whatever the degree and exits seen now (1.0) */
 	double same_place_distance = 1.0;
