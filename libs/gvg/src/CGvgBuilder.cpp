@@ -33,6 +33,8 @@ void TGvgBuilderOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(odo_sigma_yaw, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(odo_sigma_yaw_per_m, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(polyline_step, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(node_position_sigma, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(revisit_yaw_sigma_deg, double, c, s);
 	ASSERT_GT_(max_observation_range, 0.0);
 	ASSERT_GT_(track_match_distance, 0.0);
 	ASSERT_GE_(min_observations, 1U);
@@ -79,6 +81,10 @@ void TGvgBuilderOptions::saveToConfigFile(
 	    odo_sigma_yaw, "[rad] odometry yaw sigma, constant part");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    odo_sigma_yaw_per_m, "[rad/m] odometry yaw sigma per metre");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    node_position_sigma, "[m] sigma of a meet-point position estimate");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    revisit_yaw_sigma_deg, "[deg] sigma of a re-visited node heading");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(polyline_step, "[m] edge polyline sampling");
 }
 
@@ -123,7 +129,11 @@ void CGvgBuilder::processScan(const TBuilderInput& in)
 	// The GVG point of this scan: the robot projected on the bisector when
 	// the corridor is tracked, else the robot itself.
 	TPoint2D gvgPoint = in.odometry.translation();
-	if (in.corridor && in.corridor->valid)
+	// Only when both walls were measured in this scan and the robot is
+	// between them: a predicted-only estimate may be stale.
+	const auto* c = in.corridor;
+	if (c && c->valid && c->wall1 >= 0 && c->wall2 >= 0 &&
+	    std::abs(c->offset) < c->width / 2)
 	{
 		const double h = in.corridor->heading, d = in.corridor->offset;
 		// Bisector point nearest to the robot, robot frame: offset d to the
@@ -532,9 +542,13 @@ void CGvgBuilder::closeEdge(uint32_t to, const CPose2D& toFrame, bool revisit)
 	    m_opts.odo_sigma_xy + m_opts.odo_sigma_xy_per_m * e.length;
 	const double syaw =
 	    m_opts.odo_sigma_yaw + m_opts.odo_sigma_yaw_per_m * e.length;
+	// Both node positions are estimates too; a re-visited node's heading
+	// comes from aligning exits, much less certain than odometry.
+	const double sNode = m_opts.node_position_sigma;
+	const double sAlign = revisit ? m_opts.revisit_yaw_sigma_deg * kDeg : 0;
 	e.relPose.cov.setZero();
-	e.relPose.cov(0, 0) = e.relPose.cov(1, 1) = sxy * sxy;
-	e.relPose.cov(2, 2) = syaw * syaw;
+	e.relPose.cov(0, 0) = e.relPose.cov(1, 1) = sxy * sxy + 2 * sNode * sNode;
+	e.relPose.cov(2, 2) = syaw * syaw + sAlign * sAlign;
 
 	// Exits used: leaving the from-node and arriving at the to-node, each
 	// measured about 1.5 m along the path.

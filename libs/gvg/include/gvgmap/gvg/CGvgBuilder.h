@@ -74,6 +74,11 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	double odo_sigma_xy = 0.05, odo_sigma_xy_per_m = 0.05;
 	/** odometry noise: sigma_yaw = a + b * distance [rad, rad/m] */
 	double odo_sigma_yaw = 0.02, odo_sigma_yaw_per_m = 0.005;
+	/** [m] sigma of a meet-point position estimate, added for both ends of
+	 * an edge (0.3) */
+	double node_position_sigma = 0.3;
+	/** [deg] sigma of a re-visited node's heading (from exits) (10) */
+	double revisit_yaw_sigma_deg = 10;
 	/** [m] polyline points are kept every this much travel (0.2) */
 	double polyline_step = 0.2;
 
