@@ -9,6 +9,8 @@ if(integration_src)
     GVGMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     GVGMAP_BINARY_DIR="${CMAKE_BINARY_DIR}"
     GVGMAP_SENA_RAWLOG="${GVGMAP_SENA_RAWLOG}")
+  # The tests run the apps: rebuild them with the libraries.
+  add_dependencies(test_integration gvgmap-build gvgmap-eval)
   gtest_discover_tests(test_integration DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS integration)
 endif()

@@ -69,7 +69,7 @@ int main(int argc, char** argv)
 			          << argOut.getValue() << "\n";
 		if (r.partial)
 		{
-			std::cerr << "gvgmap-build: " << r.error
+			std::cerr << "gvgmap-build: " << gvgmap::topo::printable(r.error)
 			          << " (partial map written)\n";
 			return 2;
 		}
@@ -77,7 +77,8 @@ int main(int argc, char** argv)
 	}
 	catch (const std::exception& e)
 	{
-		std::cerr << "gvgmap-build: " << gvgmap::topo::oneLine(e.what())
+		std::cerr << "gvgmap-build: "
+		          << gvgmap::topo::printable(gvgmap::topo::oneLine(e.what()))
 		          << "\n";
 		return 1;
 	}

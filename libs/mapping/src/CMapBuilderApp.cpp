@@ -18,6 +18,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 
 namespace gvgmap::mapping
@@ -37,7 +38,8 @@ void TMapBuildOptions::loadFromConfigFile(
 	// MRPT 2.5.8 reads "key = // comment" as the comment: an empty value
 	// written with a comment must stay empty.
 	laser_label = c.read_string(s, "laser_label", laser_label);
-	laser_label = mrpt::system::trim(laser_label.substr(0, laser_label.find("//")));
+	laser_label =
+	    mrpt::system::trim(laser_label.substr(0, laser_label.find("//")));
 	MRPT_LOAD_CONFIG_VAR(render_every_n_scans, uint64_t, c, s);
 	MRPT_LOAD_CONFIG_VAR(render_every_n_points, uint64_t, c, s);
 	MRPT_LOAD_CONFIG_VAR(png_resolution, double, c, s);
@@ -170,13 +172,14 @@ TMapBuildResult CMapBuilderApp::run(
 	std::vector<double> laserUs;
 	std::vector<TScanRecord> records;
 	std::string laserLabel = options.laser_label;
+	std::set<std::string> otherLabels;  // scans skipped for their label
 	mrpt::Clock::time_point lastStamp{};
 	mrpt::system::CTicTac progressClock, scanClock;
 	auto warn = [&](const std::string& w)
 	{
 		res.warningCount++;
 		if (res.warnings.size() < 1000)
-			res.warnings.push_back(w);
+			res.warnings.push_back(topo::printable(w));
 	};
 
 	obs::TInputItem it;
@@ -198,7 +201,10 @@ TMapBuildResult CMapBuilderApp::run(
 		if (laserLabel.empty())
 			laserLabel = scan->sensorLabel;
 		if (scan->sensorLabel != laserLabel)
+		{
+			otherLabels.insert(scan->sensorLabel);
 			continue;
+		}
 		if (it.hasOdometry)
 			odo = CPose2D(it.odometry);
 		const std::string where =
@@ -291,7 +297,7 @@ TMapBuildResult CMapBuilderApp::run(
 	if (reader->partial())
 	{
 		res.partial = true;
-		res.error = reader->error();
+		res.error = topo::printable(reader->error());  // garbage class names
 	}
 	if (interruptRequested)
 	{
@@ -301,6 +307,15 @@ TMapBuildResult CMapBuilderApp::run(
 	}
 	for (const auto& w : reader->warnings())
 		warn(w);
+	if (res.scans == 0 && !otherLabels.empty())
+	{
+		std::string seen;
+		for (const auto& l : otherLabels)
+			seen += (seen.empty() ? "'" : ", '") + l + "'";
+		warn(
+		    input + ": no 2D scan labelled '" + laserLabel +
+		    "' (labels seen: " + seen + ")");
+	}
 
 	// Layout, then every scan placed through its anchor node.
 	res.graph = builder.graph();

@@ -22,41 +22,86 @@ std::string jsonNumber(double v)
 	return o;
 }
 
+namespace
+{
+// Length of the valid UTF-8 sequence starting at s[i], 0 if invalid.
+size_t utf8Length(const std::string& s, size_t i)
+{
+	const auto c = static_cast<unsigned char>(s[i]);
+	const size_t n = c >= 0xF0 && c <= 0xF4  ? 4
+	                 : c >= 0xE0             ? 3
+	                 : c >= 0xC2 && c < 0xE0 ? 2
+	                                         : 0;
+	if (n == 0 || (c >= 0xF0 && c > 0xF4) || i + n > s.size())
+		return 0;
+	for (size_t k = 1; k < n; k++)
+		if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80)
+			return 0;
+	return n;
+}
+}  // namespace
+
 std::string jsonQuote(const std::string& s)
 {
 	std::string o = "\"";
-	for (const char ch : s)
+	char buf[8];
+	for (size_t i = 0; i < s.size(); i++)
 	{
-		const auto c = static_cast<unsigned char>(ch);
-		switch (c)
+		const auto c = static_cast<unsigned char>(s[i]);
+		if (c == '"')
+			o += "\\\"";
+		else if (c == '\\')
+			o += "\\\\";
+		else if (c == '\n')
+			o += "\\n";
+		else if (c == '\r')
+			o += "\\r";
+		else if (c == '\t')
+			o += "\\t";
+		else if (c < 0x20 || c == 0x7F)
 		{
-			case '"':
-				o += "\\\"";
-				break;
-			case '\\':
-				o += "\\\\";
-				break;
-			case '\n':
-				o += "\\n";
-				break;
-			case '\r':
-				o += "\\r";
-				break;
-			case '\t':
-				o += "\\t";
-				break;
-			default:
-				if (c < 0x20)
-				{
-					char buf[8];
-					std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-					o += buf;
-				}
-				else
-					o += ch;  // UTF-8 passes through
+			std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+			o += buf;
+		}
+		else if (c < 0x80)
+			o += s[i];
+		else if (const size_t n = utf8Length(s, i); n > 0)
+		{
+			o.append(s, i, n);  // valid UTF-8 passes through
+			i += n - 1;
+		}
+		else
+		{
+			// A stray byte (e.g. garbage read from a corrupt file): keep it
+			// visible as its Latin-1 code point so the JSON stays valid.
+			std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+			o += buf;
 		}
 	}
 	o += '"';
+	return o;
+}
+
+std::string printable(const std::string& s)
+{
+	std::string o;
+	char buf[8];
+	for (size_t i = 0; i < s.size(); i++)
+	{
+		const auto c = static_cast<unsigned char>(s[i]);
+		if (c >= 0x20 && c < 0x7F)
+			o += s[i];
+		else if (const size_t n = c >= 0x80 ? utf8Length(s, i) : 0; n > 0)
+		{
+			o.append(s, i, n);
+			i += n - 1;
+		}
+		else
+		{
+			std::snprintf(buf, sizeof(buf), "\\x%02x", c);
+			o += buf;
+		}
+	}
 	return o;
 }
 

@@ -19,7 +19,10 @@ std::string oneLine(const std::string& what);
 
 /** Shortest text reading back to the same double; "null" when not finite. */
 std::string jsonNumber(double v);
-/** A JSON string literal (quoted, escaped). */
+/** A JSON string literal (quoted, escaped; invalid UTF-8 bytes become
+ * \u00XX so the document stays valid). */
 std::string jsonQuote(const std::string& s);
+/** One line safe for a terminal: control and invalid UTF-8 bytes as \xNN. */
+std::string printable(const std::string& s);
 
 }  // namespace gvgmap::topo
