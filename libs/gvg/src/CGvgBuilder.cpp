@@ -291,7 +291,7 @@ double CGvgBuilder::alignExits(
 	    m_opts.max_rotation_drift_deg * kDeg,
 	    3 * (m_opts.odo_sigma_yaw +
 	         m_opts.odo_sigma_yaw_per_m * m_travelSinceAnchor));
-	double bestRot = 0, bestErr = 1e9;
+	double bestRot = 0;
 	const double tol = m_opts.exit_match_deg * kDeg;
 	// Candidate rotations: every pairing of a seen and a known exit.
 	for (double s : seen)
@@ -300,30 +300,26 @@ double CGvgBuilder::alignExits(
 			const double rot = angDiff(k, s);
 			if (std::abs(rot) > maxDrift)
 				continue;
+			// Exits matched under this rotation, and their mean residual.
 			int m = 0;
-			double err = 0, sum = 0;
+			double sum = 0;
 			for (double s2 : seen)
 			{
-				double best = 1e9;
+				double bestAbs = 1e9, best = 0;
 				for (double k2 : known)
-					best = std::min(best, std::abs(angDiff(k2, s2 + rot)));
-				if (best < tol)
+				{
+					const double r = angDiff(k2, s2 + rot);
+					if (std::abs(r) < bestAbs)
+					{
+						bestAbs = std::abs(r);
+						best = r;
+					}
+				}
+				if (bestAbs < tol)
 				{
 					m++;
-					err += best;
+					sum += best;
 				}
-			}
-			for (double s2 : seen)
-			{
-				double bd = 1e9, bk = 0;
-				for (double k2 : known)
-					if (std::abs(angDiff(k2, s2 + rot)) < bd)
-					{
-						bd = std::abs(angDiff(k2, s2 + rot));
-						bk = angDiff(k2, s2 + rot);
-					}
-				if (bd < tol)
-					sum += bk;
 			}
 			// Ties go to the smallest rotation: a symmetric meet-point (a
 			// crossing) matches every quarter turn, odometry drift is small.
@@ -332,7 +328,6 @@ double CGvgBuilder::alignExits(
 			    (m == matched && std::abs(refined) < std::abs(bestRot) - 1e-6))
 			{
 				matched = m;
-				bestErr = err;
 				bestRot = refined;
 			}
 		}

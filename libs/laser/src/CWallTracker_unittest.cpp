@@ -2,6 +2,7 @@
 #include <gvgmap/laser/CWallTracker.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/poses/CPose2D.h>
+#include <syntheticSegments.h>
 
 #include <cmath>
 #include <random>
@@ -9,43 +10,12 @@
 using gvgmap::laser::CWallTracker;
 using gvgmap::laser::TEndpointType;
 using gvgmap::laser::TLineSegment;
+using gvgmap::test::makeSegment;
 using mrpt::math::TPoint2D;
 using mrpt::poses::CPose2D;
 
 namespace
 {
-/** Synthetic segment: p0 gets the lower bearing, (theta, rho) consistent
- * with the end points and rho >= 0, diagonal covariance. */
-TLineSegment makeSegment(
-    TPoint2D a, TPoint2D b, TEndpointType ea = TEndpointType::Open,
-    TEndpointType eb = TEndpointType::Open, double sigmaRho = 0.005,
-    double sigmaTheta = mrpt::DEG2RAD(0.2))
-{
-	if (std::atan2(a.y, a.x) > std::atan2(b.y, b.x))
-	{
-		std::swap(a, b);
-		std::swap(ea, eb);
-	}
-	TLineSegment s;
-	s.p0 = a;
-	s.p1 = b;
-	s.end0 = ea;
-	s.end1 = eb;
-	const TPoint2D d = (b - a) * (1.0 / (b - a).norm());
-	TPoint2D n(-d.y, d.x);
-	double rho = n.x * a.x + n.y * a.y;
-	if (rho < 0)
-	{
-		n = n * -1.0;
-		rho = -rho;
-	}
-	s.theta = std::atan2(n.y, n.x);
-	s.rho = rho;
-	s.cov.setZero();
-	s.cov(0, 0) = sigmaTheta * sigmaTheta;
-	s.cov(1, 1) = sigmaRho * sigmaRho;
-	return s;
-}
 
 /** A straight corridor along the world x axis, walls at y = +-width/2 (and
  * optional lateral shifts), seen by a robot at `pose` from 0.3 m to 8 m

@@ -2,6 +2,7 @@
 #include <gvgmap/laser/events.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/poses/CPose2D.h>
+#include <syntheticSegments.h>
 
 #include <cmath>
 
@@ -11,42 +12,12 @@ using gvgmap::laser::TEndpointType;
 using gvgmap::laser::TEventOptions;
 using gvgmap::laser::TLineSegment;
 using gvgmap::laser::TWallEventKind;
+using gvgmap::test::makeSegment;
 using mrpt::math::TPoint2D;
 using mrpt::poses::CPose2D;
 
 namespace
 {
-/** Synthetic segment: p0 gets the lower bearing, (theta, rho) consistent
- * with the end points and rho >= 0, small diagonal covariance. */
-TLineSegment makeSegment(
-    TPoint2D a, TPoint2D b, TEndpointType ea = TEndpointType::Open,
-    TEndpointType eb = TEndpointType::Open)
-{
-	if (std::atan2(a.y, a.x) > std::atan2(b.y, b.x))
-	{
-		std::swap(a, b);
-		std::swap(ea, eb);
-	}
-	TLineSegment s;
-	s.p0 = a;
-	s.p1 = b;
-	s.end0 = ea;
-	s.end1 = eb;
-	const TPoint2D d = (b - a) * (1.0 / (b - a).norm());
-	TPoint2D n(-d.y, d.x);
-	double rho = n.x * a.x + n.y * a.y;
-	if (rho < 0)
-	{
-		n = n * -1.0;
-		rho = -rho;
-	}
-	s.theta = std::atan2(n.y, n.x);
-	s.rho = rho;
-	s.cov.setZero();
-	s.cov(0, 0) = std::pow(mrpt::DEG2RAD(0.2), 2);
-	s.cov(1, 1) = 0.005 * 0.005;
-	return s;
-}
 
 /** Corridor 2 m wide along the world x axis; the robot at `pose`. */
 struct TScene

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 #include <gvgmap/laser/scanFilter.h>
 #include <gvgmap/laser/segmentation.h>
-#include <syntheticScan.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/random/RandomGenerators.h>
+#include <syntheticScan.h>
 
 #include <cmath>
 #include <limits>
