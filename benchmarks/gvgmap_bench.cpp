@@ -126,11 +126,7 @@ void readLog(const std::string& path, TLog& log)
 	obs::TInputItem it;
 	while (reader->next(it))
 	{
-		if (it.hasOdometryIncrement)
-			odo = odo + it.odometryIncrement;
-		if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(
-		        it.obs))
-			odo = o->odometry;
+		obs::accumulateOdometry(it, odo);
 		auto scan =
 		    std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(
 		        it.obs);
@@ -140,8 +136,6 @@ void readLog(const std::string& path, TLog& log)
 			label = scan->sensorLabel;
 		if (scan->sensorLabel != label)
 			continue;
-		if (it.hasOdometry)
-			odo = CPose2D(it.odometry);
 		const bool first = log.scans.empty();
 		const CPose2D inc = first ? CPose2D() : odo - odoAtLastScan;
 		log.scans.push_back(scan);

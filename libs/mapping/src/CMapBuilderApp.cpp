@@ -188,11 +188,7 @@ TMapBuildResult CMapBuilderApp::run(
 		res.objects++;
 		if (rawlogOut)
 			rawlogOut->item(it);
-		if (it.hasOdometryIncrement)
-			odo = odo + it.odometryIncrement;
-		if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(
-		        it.obs))
-			odo = o->odometry;
+		obs::accumulateOdometry(it, odo);
 		auto scan =
 		    std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(
 		        it.obs);
@@ -205,8 +201,6 @@ TMapBuildResult CMapBuilderApp::run(
 			otherLabels.insert(scan->sensorLabel);
 			continue;
 		}
-		if (it.hasOdometry)
-			odo = CPose2D(it.odometry);
 		const std::string where =
 		    input + ": " +
 		    (it.lineNumber ? "line " + std::to_string(it.lineNumber)

@@ -2,6 +2,7 @@
 #include <gvgmap/obs/CInputReader.h>
 #include <gvgmap/obs/CRawlogReader.h>
 #include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/system/string_utils.h>
 
 #include <array>
@@ -83,6 +84,17 @@ CInputReader::Ptr openInput(const std::string& path)
 	if (looksLikeCarmen(path))
 		return std::make_shared<CCarmenLogReader>(path);
 	return std::make_shared<CRawlogReader>(path);
+}
+
+void accumulateOdometry(const TInputItem& it, mrpt::poses::CPose2D& odo)
+{
+	if (it.hasOdometryIncrement)
+		odo = odo + it.odometryIncrement;
+	if (auto o =
+	        std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(it.obs))
+		odo = o->odometry;
+	if (it.hasOdometry)
+		odo = mrpt::poses::CPose2D(it.odometry);
 }
 
 }  // namespace gvgmap::obs

@@ -122,6 +122,12 @@ private:
  * missing or unreadable. */
 CInputReader::Ptr openInput(const std::string& path);
 
+/** Updates `odo`, the robot's odometry pose, with what `it` carries: an
+ * action's increment (sensory-frame rawlogs), a CObservationOdometry
+ * (observations rawlogs, CARMEN ODOM), or the odometry written in a CARMEN
+ * laser line. */
+void accumulateOdometry(const TInputItem& it, mrpt::poses::CPose2D& odo);
+
 /** First line of an exception text (MRPT exceptions carry a multi-line
  * call stack), without trailing blanks. */
 std::string firstLine(const std::string& text);
