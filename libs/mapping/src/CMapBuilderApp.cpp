@@ -227,7 +227,7 @@ TMapBuildResult CMapBuilderApp::run(
 		gvg::TBuilderInput in;
 		in.timestamp = mrpt::Clock::toDouble(scan->timestamp);
 		in.odometry = corrected;
-		in.localGvg = &sr.localGvg;
+		in.localGvg = sr.localGvgComputed ? &sr.localGvg : nullptr;
 		in.corridor = &sr.features.corridor;
 		if (it.hasTruth)
 			in.truth = it.truth;

@@ -1,4 +1,8 @@
 #include <gvgmap/mapping/CScanProcessor.h>
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/core/exceptions.h>
+
+#include <cmath>
 
 namespace gvgmap::mapping
 {
@@ -11,6 +15,12 @@ void TScanProcessorOptions::loadFromConfigFile(
 	events.loadFromConfigFile(c, "events");
 	hypotheses.loadFromConfigFile(c, "hypotheses");
 	localGvg.loadFromConfigFile(c, "local_gvg");
+	const std::string s = "local_gvg";
+	local_gvg_min_travel = c.read_double(s, "min_travel", local_gvg_min_travel);
+	local_gvg_min_rotation_deg =
+	    c.read_double(s, "min_rotation_deg", local_gvg_min_rotation_deg);
+	ASSERT_GE_(local_gvg_min_travel, 0.0);
+	ASSERT_GE_(local_gvg_min_rotation_deg, 0.0);
 }
 
 void TScanProcessorOptions::saveToConfigFile(
@@ -22,6 +32,12 @@ void TScanProcessorOptions::saveToConfigFile(
 	events.saveToConfigFile(c, "events");
 	hypotheses.saveToConfigFile(c, "hypotheses");
 	localGvg.saveToConfigFile(c, "local_gvg");
+	c.write(
+	    "local_gvg", "min_travel", local_gvg_min_travel, 30, 30,
+	    "[m] recompute the local GVG after this much travel (0: every scan)");
+	c.write(
+	    "local_gvg", "min_rotation_deg", local_gvg_min_rotation_deg, 30, 30,
+	    "[deg] ... or this much rotation");
 }
 
 void CScanProcessor::process(
@@ -39,6 +55,19 @@ void CScanProcessor::process(
 	    laser::detectWallEvents(segs, out.features.corridor, m_opts.events);
 	out.features.hypotheses = laser::generateHypotheses(
 	    segs, out.features.corridor, out.features.events, m_opts.hypotheses);
+	// The confirmation step needs new views, not the same one again.
+	if (m_sinceGvg)
+		*m_sinceGvg = *m_sinceGvg + odometryIncrement;
+	out.localGvgComputed = !m_sinceGvg ||
+	                       m_sinceGvg->norm() >= m_opts.local_gvg_min_travel ||
+	                       std::abs(m_sinceGvg->phi()) >=
+	                           m_opts.local_gvg_min_rotation_deg * M_PI / 180;
+	if (!out.localGvgComputed)
+	{
+		out.localGvg = gvg::TLocalGvg();
+		return;
+	}
+	m_sinceGvg = mrpt::poses::CPose2D();
 	out.localGvg =
 	    gvg::computeLocalGvg(out.scan, out.segmentation, m_opts.localGvg);
 }

@@ -11,6 +11,8 @@
 #include <gvgmap/laser/scanFilter.h>
 #include <gvgmap/laser/segmentation.h>
 
+#include <optional>
+
 namespace gvgmap::mapping
 {
 struct TScanProcessorOptions
@@ -21,6 +23,12 @@ struct TScanProcessorOptions
 	laser::TEventOptions events;
 	laser::THypothesisOptions hypotheses;
 	gvg::TLocalGvgOptions localGvg;
+	/** [m] and [deg], section [local_gvg] keys min_travel / min_rotation_deg:
+	 * the local GVG is recomputed once the robot has moved this much since
+	 * the last computation (a fast laser sees the same place many times);
+	 * 0 = every scan. */
+	double local_gvg_min_travel = 0.1;
+	double local_gvg_min_rotation_deg = 5;
 
 	/** Sections: [scan_filter] [segmentation] [wall_tracker] [events]
 	 * [hypotheses] [local_gvg]. */
@@ -34,6 +42,7 @@ struct TScanResult
 	laser::TSegmentation segmentation;
 	laser::TScanFeatures features;  //!< segments, corridor, events, hypotheses
 	gvg::TLocalGvg localGvg;
+	bool localGvgComputed = false;  //!< false: skipped, robot barely moved
 };
 
 class CScanProcessor
@@ -48,11 +57,16 @@ public:
 	void process(
 	    const mrpt::obs::CObservation2DRangeScan& scan,
 	    const mrpt::poses::CPose2D& odometryIncrement, TScanResult& out);
-	void reset() { m_tracker.reset(); }
+	void reset()
+	{
+		m_tracker.reset();
+		m_sinceGvg.reset();
+	}
 
 private:
 	TScanProcessorOptions m_opts;
 	laser::CWallTracker m_tracker;
+	std::optional<mrpt::poses::CPose2D> m_sinceGvg;  // motion since last GVG
 };
 
 }  // namespace gvgmap::mapping
