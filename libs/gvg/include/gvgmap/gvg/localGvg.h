@@ -15,7 +15,8 @@
  *     degree-3 vertices unless perfectly symmetric);
  *  4. each meet-point gets the bearings of its branches (its exits), and
  *     closed leaves with a large clearance are dead ends.
- * Runs in tens of microseconds for a 361-beam scan: ~20-40 sites. */
+ * Costs 200-330 us for a real 361-beam scan (20-40 sites): Boost falls back
+ * to exact arithmetic on collinear wall pieces. See README, Performance. */
 #pragma once
 
 #include <gvgmap/laser/segmentation.h>
