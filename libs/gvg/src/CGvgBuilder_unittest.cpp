@@ -12,8 +12,10 @@ namespace
 // Drives the ladder world and feeds the builder; odometry = truth rotated
 // by `yawDriftPerM` per metre travelled (a biased gyro).
 gvg::CGvgBuilder driveLadder(
-    const std::vector<TPoint2D>& wps, double yawDriftPerM = 0)
+    const std::vector<TPoint2D>& wps, double yawDriftPerM = 0,
+    double jumpAtX = 1e9)
 {
+	bool jumped = false;
 	const auto world = test::ladderWorld();
 	gvg::CGvgBuilder b;
 	double travelled = 0;
@@ -32,6 +34,12 @@ gvg::CGvgBuilder driveLadder(
 		}
 		else
 			odo = mrpt::poses::CPose2D(p);
+		if (!jumped && p.x >= jumpAtX)
+		{
+			// Odometry glitch: the reported pose leaps 50 m sideways.
+			odo = mrpt::poses::CPose2D(0, 50, 0) + odo;
+			jumped = true;
+		}
 		prev = p;
 		const auto scan = test::castScan(test::wallsInRobotFrame(world, p));
 		const auto f = laser::filterScan(scan, {});
@@ -93,14 +101,15 @@ TEST(CGvgBuilder, revisitRecognisedDespiteYawDrift)
 
 TEST(CGvgBuilder, odometryJumpBreaksThePath)
 {
-	gvg::CGvgBuilder b;
-	gvg::TLocalGvg empty;
-	gvg::TBuilderInput in;
-	in.localGvg = &empty;
-	in.odometry = mrpt::poses::CPose2D(0, 0, 0);
-	b.processScan(in);
-	in.odometry = mrpt::poses::CPose2D(50, 0, 0);
-	b.processScan(in);
-	EXPECT_EQ(b.anchorNode(), -1);
+	// Same drive as above up to the second junction; without the jump it
+	// gives the edge T1 -> T2 (checked first, so this test can fail).
+	const std::vector<TPoint2D> wps = {{0, 0}, {20, 0}, {20, 10}, {8, 10}};
+	const auto ok = driveLadder(wps);
+	ASSERT_EQ(ok.graph().nodes.size(), 2u);
+	ASSERT_EQ(ok.graph().edges.size(), 1u);
+	// A 50 m odometry jump on the way (at x = 15, after T1): no edge across.
+	const auto b = driveLadder(wps, 0, 15);
+	EXPECT_EQ(b.graph().nodes.size(), 2u);
 	EXPECT_EQ(b.graph().edges.size(), 0u);
+	EXPECT_EQ(b.anchorNode(), 1);  // the path restarted at T2
 }
