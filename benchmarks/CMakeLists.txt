@@ -3,7 +3,7 @@
 file(GLOB bench_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 if(bench_src)
   add_executable(gvgmap-benchmarks ${bench_src})
-  target_link_libraries(gvgmap-benchmarks PRIVATE gvgmap-mapping benchmark::benchmark)
+  target_link_libraries(gvgmap-benchmarks PRIVATE gvgmap-mapping gvgmap-sim benchmark::benchmark)
   target_compile_definitions(gvgmap-benchmarks PRIVATE
     GVGMAP_SHARED_DIR="${GVGMAP_SHARED_DIR}"
     GVGMAP_SENA_RAWLOG="${GVGMAP_SENA_RAWLOG}")

@@ -3,7 +3,7 @@
 # packages, only those that are missing. Run as root (or with sudo).
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config libmrpt-dev mrpt-apps mrpt-common
-      libopencv-dev libeigen3-dev libnanoflann-dev libboost-dev googletest
+      libopencv-dev libeigen3-dev libnanoflann-dev libboost-dev nlohmann-json3-dev googletest
       libgtest-dev libbenchmark-dev xvfb imagemagick xauth)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -3,7 +3,7 @@
 file(GLOB integration_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(integration_src)
   add_executable(test_integration ${integration_src})
-  target_link_libraries(test_integration PRIVATE gvgmap-mapping GTest::gtest GTest::gtest_main)
+  target_link_libraries(test_integration PRIVATE gvgmap-mapping gvgmap-sim GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_integration PRIVATE
     GVGMAP_SHARED_DIR="${GVGMAP_SHARED_DIR}"
     GVGMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
