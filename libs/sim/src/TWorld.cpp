@@ -21,13 +21,17 @@ const char* landmarkTypeName(TLandmarkType t)
 TLandmarkType landmarkTypeFromName(const std::string& s)
 {
 	for (int i = 0; i < 5; i++)
-		if (s == kLandmarkNames[i]) return static_cast<TLandmarkType>(i);
+		if (s == kLandmarkNames[i])
+			return static_cast<TLandmarkType>(i);
 	throw std::invalid_argument(
 	    "unknown landmark type '" + s +
 	    "' (poster, door, cupboard, window, notice_board)");
 }
 
-double TLandmark::width() const { return (base_right - base_left).norm(); }
+double TLandmark::width() const
+{
+	return (base_right - base_left).norm();
+}
 
 std::array<mrpt::math::TPoint3D, 4> TLandmark::corners() const
 {
@@ -45,7 +49,8 @@ mrpt::math::TPoint2D TLandmark::normal() const
 	// (free side) is to the right of left->right.
 	const auto d = base_right - base_left;
 	const double n = d.norm();
-	if (n <= 0) return {0, 0};
+	if (n <= 0)
+		return {0, 0};
 	return {d.y / n, -d.x / n};
 }
 
@@ -62,7 +67,8 @@ void TWorld::updateBounds()
 			max_corner.x = std::max(max_corner.x, p.x);
 			max_corner.y = std::max(max_corner.y, p.y);
 		}
-	if (walls.empty()) min_corner = max_corner = {0, 0};
+	if (walls.empty())
+		min_corner = max_corner = {0, 0};
 }
 
 }  // namespace gvgmap::sim

@@ -59,8 +59,8 @@ struct TLandmark
 	TLandmarkType type = TLandmarkType::Poster;
 	mrpt::math::TPoint2D base_left, base_right;
 	double elevation = 1.0;  //!< [m] bottom edge above the floor
-	double height = 0.8;  //!< [m]
-	TSurfaceLook look;  //!< texture of the landmark face
+	double height = 0.8;     //!< [m]
+	TSurfaceLook look;       //!< texture of the landmark face
 	double width() const;
 	/** World corners in the order bottom-left, bottom-right, top-right,
 	 * top-left (as seen from the front). */
@@ -75,7 +75,7 @@ struct TLandmark
 struct TLighting
 {
 	double gain = 1.0;
-	double offset = 0.0;  //!< grey levels added
+	double offset = 0.0;    //!< grey levels added
 	double gradient = 0.0;  //!< [1/m]
 	mrpt::math::TPoint2D gradient_direction{1, 0};
 	/** Per-frame random change (std. dev.) of gain and offset: the
