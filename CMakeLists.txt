@@ -20,7 +20,7 @@ foreach(m system io serialization config containers math poses obs maps slam tcl
         graphs graphslam opengl img topography kinematics random)
   find_package(mrpt-${m} REQUIRED)
 endforeach()
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(Eigen3 REQUIRED)
 find_package(Boost REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

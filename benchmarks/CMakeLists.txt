@@ -6,6 +6,7 @@ if(bench_src)
   target_link_libraries(gvgmap-benchmarks PRIVATE gvgmap-mapping gvgmap-sim benchmark::benchmark)
   target_compile_definitions(gvgmap-benchmarks PRIVATE
     GVGMAP_SHARED_DIR="${GVGMAP_SHARED_DIR}"
+    GVGMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     GVGMAP_SENA_RAWLOG="${GVGMAP_SENA_RAWLOG}")
   add_custom_target(benchmark
     COMMAND gvgmap-benchmarks --benchmark_repetitions=5

@@ -565,6 +565,20 @@ int main(int argc, char** argv)
 		    grid->real / ours->real, grid->real, ours->real);
 		std::cout << line;
 	}
+	// The simulator's ratios (sim_bench.cpp).
+	const std::pair<const char*, const char*> simPairs[] = {
+	    {"BM_SimLaser_Office", "BM_SimLaserNaive_Office"},
+	    {"BM_Render_Office", "BM_RenderRaycast_Office"}};
+	for (const auto& [oursName, baseName] : simPairs)
+	{
+		const auto ours = reporter.median(oursName);
+		const auto base = reporter.median(baseName);
+		if (!ours || !base || ours->cpu <= 0)
+			continue;
+		std::printf(
+		    "ratio %s / %s (median cpu): %.1f (%.3g us / %.3g us)\n", baseName,
+		    oursName, base->cpu / ours->cpu, base->cpu, ours->cpu);
+	}
 	benchmark::Shutdown();
 	return 0;
 }

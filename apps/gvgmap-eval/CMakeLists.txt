@@ -1,2 +1,2 @@
 add_executable(gvgmap-eval gvgmap-eval_main.cpp)
-target_link_libraries(gvgmap-eval PRIVATE gvgmap-mapping mrpt::tclap)
+target_link_libraries(gvgmap-eval PRIVATE gvgmap-mapping gvgmap-sim mrpt::tclap)

@@ -1,11 +1,16 @@
-/* gvgmap-eval: scores a built map against a reference (see README). */
+/* gvgmap-eval: scores a built map against a reference (see README): a log
+ * with true poses (--reference-log) or a simulated world's exact GVG
+ * (--gt ground_truth.json). */
 #include <gvgmap/mapping/referenceEval.h>
+#include <gvgmap/sim/groundTruthGvg.h>
+#include <gvgmap/sim/truthEval.h>
 #include <gvgmap/topo/CTopoMap.h>
 #include <gvgmap/topo/render.h>
 #include <gvgmap/topo/textIo.h>
 #include <mrpt/3rdparty/tclap/CmdLine.h>
 
 #include <iostream>
+#include <stdexcept>
 
 int main(int argc, char** argv)
 {
@@ -14,12 +19,19 @@ int main(int argc, char** argv)
 	TCLAP::ValueArg<std::string> argMap(
 	    "m", "map", "map.gvgmap", true, "", "FILE", cmd);
 	TCLAP::ValueArg<std::string> argLog(
-	    "r", "reference-log", "log with true poses (CARMEN corrected log)",
-	    true, "", "FILE", cmd);
+	    "r", "reference-log",
+	    "log with true poses (CARMEN corrected log); or use --gt", false, "",
+	    "FILE", cmd);
+	TCLAP::ValueArg<std::string> argGt(
+	    "g", "gt", "ground_truth.json of a simulated run; or --reference-log",
+	    false, "", "FILE", cmd);
 	TCLAP::ValueArg<double> argRadius(
-	    "", "radius", "match radius [m]", false, 1.0, "M", cmd);
+	    "", "radius",
+	    "match radius [m] (default 1.0 with --reference-log, 0.5 with --gt)",
+	    false, 1.0, "M", cmd);
 	TCLAP::ValueArg<double> argPath(
-	    "", "path-distance", "reference junctions within this of the path [m]",
+	    "", "path-distance",
+	    "reference junctions within this of the path [m] (--reference-log)",
 	    false, 1.5, "M", cmd);
 	TCLAP::ValueArg<std::string> argJson(
 	    "j", "json", "write the metrics here", false, "", "OUT", cmd);
@@ -34,30 +46,61 @@ int main(int argc, char** argv)
 		std::cerr << "gvgmap-eval: " << e.error() << " (" << e.argId() << ")\n";
 		return 1;
 	}
+	if (argLog.isSet() == argGt.isSet())
+	{
+		std::cerr << "gvgmap-eval: give exactly one of --reference-log LOG "
+		             "and --gt ground_truth.json\n";
+		return 1;
+	}
+	if (argGt.isSet() && argPath.isSet())
+	{
+		std::cerr << "gvgmap-eval: --path-distance only applies to "
+		             "--reference-log\n";
+		return 1;
+	}
 	try
 	{
 		gvgmap::topo::CTopoMap map;
 		map.loadFromFile(argMap.getValue());
 		const auto graph = map.toGraph();
-		gvgmap::mapping::TReferenceEvalOptions o;
-		o.radius = argRadius.getValue();
-		o.path_distance = argPath.getValue();
-		const auto ev =
-		    gvgmap::mapping::evaluateAgainstLog(graph, argLog.getValue(), o);
-		const std::string json = gvgmap::mapping::evalToJson(ev, o);
+		gvgmap::topo::TMapRenderData r;
+		r.graph = graph;
+		std::string json;
+		if (argGt.isSet())
+		{
+			const auto truth =
+			    gvgmap::sim::readGroundTruthGvg(argGt.getValue());
+			gvgmap::sim::TTruthEvalOptions o;
+			o.radius = argRadius.isSet() ? argRadius.getValue() : 0.5;
+			if (!(o.radius >= 0))
+				throw std::invalid_argument("--radius must be >= 0");
+			const auto ev = gvgmap::sim::evaluateAgainstTruth(graph, truth, o);
+			json = gvgmap::sim::truthEvalToJson(ev, o);
+			for (const auto& m : truth.meetPoints)
+				r.referenceJunctions.push_back(m.position);
+			for (const auto& e : truth.edges)
+				r.referenceEdges.push_back(e.polyline);
+			r.title =
+			    "gvgmap-eval: squares / thin lines = true meet-points / edges";
+		}
+		else
+		{
+			gvgmap::mapping::TReferenceEvalOptions o;
+			o.radius = argRadius.getValue();
+			o.path_distance = argPath.getValue();
+			const auto ev = gvgmap::mapping::evaluateAgainstLog(
+			    graph, argLog.getValue(), o);
+			json = gvgmap::mapping::evalToJson(ev, o);
+			r.truthTrajectory = ev.path;
+			r.referenceJunctions = ev.reference;
+			r.title = "gvgmap-eval: squares = reference junctions";
+		}
 		std::cout << json;
 		if (argJson.isSet())
 			gvgmap::topo::writeTextFileAtomically(
 			    argJson.getValue(), [&](std::ostream& s) { s << json; });
 		if (argPng.isSet())
-		{
-			gvgmap::topo::TMapRenderData r;
-			r.graph = graph;
-			r.truthTrajectory = ev.path;
-			r.referenceJunctions = ev.reference;
-			r.title = "gvgmap-eval: squares = reference junctions";
 			gvgmap::topo::writeMapPng(r, argPng.getValue());
-		}
 		return 0;
 	}
 	catch (const std::exception& e)

@@ -204,6 +204,16 @@ std::shared_ptr<COpenGLScene> buildMap3DScene(const TMapRenderData& d)
 		scene->insert(l);
 	}
 
+	if (!d.referenceEdges.empty())
+	{
+		auto l = makeLines("reference_edges", TColor(0, 0, 0), 1.0f);
+		for (const auto& pl : d.referenceEdges)
+			for (size_t i = 1; i < pl.size(); i++)
+				l->appendLine(
+				    pl[i - 1].x, pl[i - 1].y, kPathZ, pl[i].x, pl[i].y, kPathZ);
+		scene->insert(l);
+	}
+
 	// Legend of the types present, right of the map; title above it
 	{
 		std::array<size_t, 12> count{};

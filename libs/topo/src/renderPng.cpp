@@ -186,7 +186,8 @@ struct TLegendEntry
 		Revisit,
 		Explored,
 		Unexplored,
-		Reference
+		Reference,
+		ReferenceEdge
 	};
 	Kind kind;
 	std::string text;
@@ -223,6 +224,8 @@ std::vector<TLegendEntry> legendEntries(const TMapRenderData& d)
 	v.push_back({TLegendEntry::Unexplored, "unexplored exit"});
 	if (!d.referenceJunctions.empty())
 		v.push_back({TLegendEntry::Reference, "reference junction"});
+	if (!d.referenceEdges.empty())
+		v.push_back({TLegendEntry::ReferenceEdge, "reference edge"});
 	return v;
 }
 
@@ -293,6 +296,11 @@ void drawLegend(cv::Mat& img, const TMapRenderData& d, const TPngMapping& m)
 				cv::rectangle(
 				    img, cv::Point(cvRound(sx) - 6, y - 6),
 				    cv::Point(cvRound(sx) + 6, y + 6), kBlack, 2, cv::LINE_AA);
+				break;
+			case TLegendEntry::ReferenceEdge:
+				aaLine(
+				    img, c - cv::Point2d(12, 0), c + cv::Point2d(12, 0), kBlack,
+				    1);
 				break;
 		}
 		if (e.kind == TLegendEntry::Header)
@@ -454,6 +462,9 @@ TMapBounds computeMapBounds(const TMapRenderData& d)
 		b.add(p);
 	for (const auto& p : d.referenceJunctions)
 		b.add(p);
+	for (const auto& l : d.referenceEdges)
+		for (const auto& p : l)
+			b.add(p);
 	return b;
 }
 
@@ -573,6 +584,15 @@ cv::Mat renderMapImage(const TMapRenderData& d, const TPngOptions& o)
 	};
 	drawPath(d.truthTrajectory, kTruthColor, 1);
 	drawPath(d.trajectory, kTrajColor, m.scale >= 15 ? 2 : 1);
+
+	// reference edges, under the GVG edges so both stay visible
+	for (const auto& l : d.referenceEdges)
+	{
+		std::vector<cv::Point> ipts;
+		for (const auto& p : l)
+			ipts.push_back(sp(px(p)));
+		cv::polylines(img, ipts, false, kBlack, 1, cv::LINE_AA, kShift);
+	}
 
 	// 4) GVG edges
 	const int edgeT = m.scale >= 8 ? 4 : 3;

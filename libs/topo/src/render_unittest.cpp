@@ -383,6 +383,30 @@ TEST(render, pngLoopMapAndEmptyMap)
 	EXPECT_EQ(pixelAt(e, me, {0, 0}), cv::Vec3b(255, 255, 255));
 }
 
+// Reference edges (e.g. a true GVG) widen the bounds and are drawn in black
+// where no GVG edge covers them.
+TEST(render, referenceEdges)
+{
+	auto d = makeSmallMap();
+	d.referenceEdges = {{{0, -3}, {14, -3}}, {{14, -3}, {14, 9}}};
+	const auto b = topo::computeMapBounds(d);
+	EXPECT_NEAR(b.min.y, -3, 1e-12);
+	EXPECT_NEAR(b.max.x, 14, 1e-12);
+	topo::TPngOptions o;
+	o.draw_labels = false;
+	const cv::Mat img = topo::renderMapImage(d, o);
+	const auto m = topo::computePngMapping(d, o);
+	for (const TPoint2D p : {TPoint2D(7, -3), TPoint2D(14, 4)})
+	{
+		const cv::Vec3b c = pixelAt(img, m, p);  // anti-aliased: near black
+		EXPECT_LT(c[0] + c[1] + c[2], 120) << p.asString();
+	}
+	const auto lines = std::dynamic_pointer_cast<mrpt::opengl::CSetOfLines>(
+	    topo::buildMap3DScene(d)->getByName("reference_edges"));
+	ASSERT_TRUE(lines);
+	EXPECT_EQ(lines->size(), 2u);
+}
+
 TEST(render, pngToMissingDirectoryThrows)
 {
 	const auto d = makeSmallMap();

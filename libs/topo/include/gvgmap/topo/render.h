@@ -9,7 +9,8 @@
  *    path (thin green), robot path (blue), GVG edges (thick dark orange;
  *    revisit / loop-closing edges dashed purple), exits (solid grey =
  *    explored, dotted red = unexplored), node cores (type colour, black
- *    rim), evaluation reference junctions (hollow black squares), labels
+ *    rim), evaluation reference junctions (hollow black squares) and
+ *    reference edges (thin black, drawn under the GVG edges), labels
  *    "N<id> <type> d<degree>", then a 1 m / 5 m scale bar, the title band
  *    and a legend panel on the right.
  *  - writeMap3DScene(): an mrpt::opengl scene for SceneViewer3D with the same
@@ -50,6 +51,9 @@ struct TMapRenderData
 	std::vector<mrpt::math::TPose2D> truthTrajectory;  //!< optional
 	/** Optional evaluation reference, drawn as hollow squares. */
 	std::vector<mrpt::math::TPoint2D> referenceJunctions;
+	/** Optional reference paths (e.g. the true GVG edges), map frame, drawn
+	 * as thin black lines under the GVG edges. */
+	std::vector<std::vector<mrpt::math::TPoint2D>> referenceEdges;
 	std::string title;
 };
 
@@ -120,7 +124,7 @@ std::vector<mrpt::math::TPoint2D> edgePolylineInMap(
 double exitBearingInMap(const gvg::TMeetPoint& n, const gvg::TExit& x);
 
 /** Bounds of everything drawn: nodes (with their clearance), edges, paths,
- * scan points and reference junctions. */
+ * scan points, reference junctions and reference edges. */
 TMapBounds computeMapBounds(const TMapRenderData& d);
 
 /** The pixel mapping writeMapPng() uses for these data and options: scale =
@@ -143,8 +147,9 @@ void writeMapPng(
  * (green), GVG edges (orange CSetOfLines, width 3, z = 0.05; revisit edges
  * purple), one CSphere per node (type colour, radius 0.15, z = 0.3, named
  * "N<id>"), CText labels above them, exits (CSetOfLines at z = 0.3),
- * reference junctions (black squares), a legend of the types present and a
- * camera (followCamera) that frames the whole map. */
+ * reference junctions (black squares) and edges (thin black lines), a
+ * legend of the types present and a camera (followCamera) that frames the
+ * whole map. */
 std::shared_ptr<mrpt::opengl::COpenGLScene> buildMap3DScene(
     const TMapRenderData& d);
 

@@ -1,0 +1,91 @@
+/* gvgmap-eval --gt end to end: a simulated drive through the T junction
+ * world, mapped by gvgmap-build, scored against its ground_truth.json. */
+#include <nlohmann/json.hpp>
+
+#include "gvgmap_test_helpers.h"
+
+using namespace gvgmap::test;
+
+namespace
+{
+std::string binary(const std::string& name)
+{
+	return std::string(GVGMAP_BINARY_DIR) + "/bin/" + name;
+}
+TRun run(
+    const std::string& app, const std::vector<std::string>& args,
+    const std::string& dir)
+{
+	std::string cmd = shellQuote(binary(app));
+	for (const auto& a : args)
+		cmd += " " + shellQuote(a);
+	return runShell(cmd, dir);
+}
+}  // namespace
+
+TEST(gvgmap_eval_gt, scoresASimulatedRun)
+{
+	const std::string dir = freshDir("eval_gt");
+	const std::string world =
+	    std::string(GVGMAP_SOURCE_DIR) + "/share/gvgmap/worlds/t_junction.yaml";
+	const auto sim =
+	    run("gvgmap-sim",
+	        {"--world", world, "--waypoints", "-8,0;0,0;0,5", "--out",
+	         dir + "/sim", "--no-camera", "--seed", "1", "--quiet"},
+	        dir);
+	ASSERT_EQ(sim.exitCode, 0) << sim.err;
+	const auto b = buildMap(dir + "/sim/sim.rawlog", dir + "/map");
+	ASSERT_EQ(b.exitCode, 0) << b.err;
+	const std::string map = dir + "/map/map.gvgmap",
+	                  gt = dir + "/sim/ground_truth.json";
+
+	const auto e =
+	    run("gvgmap-eval",
+	        {"--map", map, "--gt", gt, "--json", dir + "/eval.json", "--png",
+	         dir + "/eval.png"},
+	        dir);
+	ASSERT_EQ(e.exitCode, 0) << e.err;
+	const auto j = nlohmann::json::parse(e.out);
+	EXPECT_EQ(j, nlohmann::json::parse(readText(dir + "/eval.json")));
+	EXPECT_TRUE(fs::exists(dir + "/eval.png"));
+	EXPECT_TRUE(tmpFilesIn(dir).empty());
+	EXPECT_DOUBLE_EQ(j["radius_m"].get<double>(), 0.5);  // --gt default
+	// The world's truth: one T junction, three dead ends, three edges.
+	EXPECT_EQ(j["meet_points"]["truth"].get<int>(), 4);
+	EXPECT_EQ(j["junctions"]["truth"].get<int>(), 1);
+	EXPECT_EQ(j["edges"]["truth"].get<int>(), 3);
+	// The builder's quality is measured here, not asserted; the matches
+	// are consistent with the counts.
+	EXPECT_EQ(
+	    j["junctions"]["matches"].size(),
+	    j["junctions"]["matched"].get<size_t>());
+	EXPECT_LE(j["junctions"]["matched"].get<int>(), 1);
+	for (const char* k : {"precision", "recall", "f1", "median_error_m"})
+		EXPECT_TRUE(j["junctions"][k].is_number()) << k;
+	EXPECT_TRUE(j["topology_equal"].is_boolean());
+	EXPECT_TRUE(j["edges"]["unmatched_truth"].is_array());
+
+	const auto wide =
+	    run("gvgmap-eval", {"--map", map, "--gt", gt, "--radius", "2"}, dir);
+	ASSERT_EQ(wide.exitCode, 0) << wide.err;
+	EXPECT_DOUBLE_EQ(
+	    nlohmann::json::parse(wide.out)["radius_m"].get<double>(), 2.0);
+
+	// Exactly one reference; --path-distance is for logs only; a bad file.
+	const auto none = run("gvgmap-eval", {"--map", map}, dir);
+	EXPECT_EQ(none.exitCode, 1);
+	EXPECT_TRUE(contains(none.err, "exactly one of --reference-log"))
+	    << none.err;
+	const auto both = run(
+	    "gvgmap-eval", {"--map", map, "--gt", gt, "--reference-log", gt}, dir);
+	EXPECT_EQ(both.exitCode, 1);
+	EXPECT_TRUE(contains(both.err, "exactly one of")) << both.err;
+	const auto pd = run(
+	    "gvgmap-eval", {"--map", map, "--gt", gt, "--path-distance", "2"}, dir);
+	EXPECT_EQ(pd.exitCode, 1);
+	writeText(dir + "/bad.json", "{\"world\": {}}");
+	const auto bad =
+	    run("gvgmap-eval", {"--map", map, "--gt", dir + "/bad.json"}, dir);
+	EXPECT_EQ(bad.exitCode, 1);
+	EXPECT_TRUE(contains(bad.err, "bad.json: gvg: missing")) << bad.err;
+}
