@@ -20,7 +20,11 @@ const std::set<std::string> kNotAppOptions = {
 
 /** Every key name the loadFromConfigFile() of the library sources read
  * (MRPT_LOAD_CONFIG_VAR, ..._DEGREES, c.read_xxx(section, "key")). */
-std::set<std::string> keysReadBySources(bool appOptionsOnly)
+/** Option keys read by the sources of the given libraries (default: what
+ * gvgmap-build uses; libs/sim holds gvgmap-sim's options). */
+std::set<std::string> keysReadBySources(
+    bool appOptionsOnly,
+    const std::set<std::string>& libs = {"laser", "gvg", "topo", "obs", "mapping"})
 {
 	const std::regex loadVar(R"(MRPT_LOAD_CONFIG_VAR\s*\(\s*(\w+))");
 	const std::regex loadDeg(
@@ -35,6 +39,7 @@ std::set<std::string> keysReadBySources(bool appOptionsOnly)
 		const std::string name = e.path().filename().string();
 		if (e.path().extension() != ".cpp" ||
 		    e.path().parent_path().filename() != "src" ||
+		    !libs.count(e.path().parent_path().parent_path().filename().string()) ||
 		    contains(name, "_unittest") ||
 		    (appOptionsOnly && kNotAppOptions.count(name)))
 			continue;
@@ -45,7 +50,7 @@ std::set<std::string> keysReadBySources(bool appOptionsOnly)
 			     m != end; ++m)
 				keys.insert((*m)[1].str());
 	}
-	EXPECT_GT(files, 10u) << "library sources not found";
+	EXPECT_GT(files, 4u) << "library sources not found";
 	return keys;
 }
 
@@ -193,4 +198,23 @@ TEST(GvgmapBuildConfig, laserLabelMatchingNoScanIsReported)
 	                   << ", 0 scans mapped and neither stderr "
 	                   << "nor report.json names the unmatched laser label: "
 	                   << run.err << report;
+}
+
+TEST(GvgmapSimConfig, writeConfigWritesEveryOption)
+{
+	const std::string dir = freshDir("sim_config_keys");
+	const std::string ini = dir + "/all.ini";
+	const auto r = runShell(
+	    shellQuote(std::string(GVGMAP_BINARY_DIR) + "/bin/gvgmap-sim") +
+	        " --write-config " + shellQuote(ini),
+	    dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const auto written = keysInIni(ini);
+	const auto read = keysReadBySources(false, {"sim"});
+	EXPECT_GT(read.size(), 50u);
+	for (const auto& k : read)
+		EXPECT_TRUE(written.count(k))
+		    << "option '" << k << "' is read but not written by --write-config";
+	for (const auto& k : written)
+		EXPECT_TRUE(read.count(k)) << "option '" << k << "' is written but never read";
 }

@@ -20,6 +20,7 @@ void CIcpOdometry::TOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(max_iterations, uint64_t, c, s);
 	MRPT_LOAD_CONFIG_VAR(threshold_dist, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(threshold_ang_deg, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(correct_translation, bool, c, s);
 	ASSERT_GE_(min_goodness, 0.0);
 	ASSERT_LE_(min_goodness, 1.0);
 	ASSERT_GT_(threshold_dist, 0.0);
@@ -42,6 +43,10 @@ void CIcpOdometry::TOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(threshold_dist, "[m] ICP pairing distance");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    threshold_ang_deg, "[deg] ICP angular pairing threshold");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    correct_translation,
+	    "also correct the translation (false: heading only; ICP slides "
+	    "along corridors)");
 }
 
 mrpt::poses::CPose2D CIcpOdometry::correct(
@@ -67,7 +72,9 @@ mrpt::poses::CPose2D CIcpOdometry::correct(
 		    d.norm() <= m_opts.max_correction &&
 		    std::abs(d.phi()) <= m_opts.max_correction_deg * M_PI / 180)
 		{
-			out = est;
+			out = m_opts.correct_translation
+			          ? est
+			          : mrpt::poses::CPose2D(inc.x(), inc.y(), est.phi());
 			m_accepted++;
 		}
 		else

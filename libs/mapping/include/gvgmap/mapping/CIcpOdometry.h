@@ -2,7 +2,11 @@
  * scan-to-scan with the odometry increment as the initial guess). Wheel
  * slip makes the heading drift; re-visit recognition needs a small drift to
  * keep its gate small in a dense network of junctions. Falls back to the
- * raw increment when the match is poor (goodness below min_goodness). */
+ * raw increment when the match is poor (goodness below min_goodness).
+ * By default only the heading is corrected: in a corridor, scan matching
+ * cannot see the motion along the walls (every point slides on its wall)
+ * and its translation loses the robot's progress (measured on simulated
+ * corridors: a T junction placed 4 m short after 8 m of travel). */
 #pragma once
 
 #include <mrpt/config/CLoadableOptions.h>
@@ -28,6 +32,8 @@ public:
 		uint32_t max_iterations = 40;    //!< ICP iterations (40)
 		double threshold_dist = 0.4;     //!< [m] ICP pairing distance (0.4)
 		double threshold_ang_deg = 2;    //!< [deg] ICP angular pairing (2)
+		/** Also take the translation from ICP (false: heading only) */
+		bool correct_translation = false;
 
 		void loadFromConfigFile(
 		    const mrpt::config::CConfigFileBase& c,
