@@ -1,5 +1,6 @@
 /* gvgmap-sim: drives a simulated robot along waypoints in a world and
  * records what rawlog-grabber would, plus the ground truth (see README). */
+#include <gvgmap/sim/autoLandmarks.h>
 #include <gvgmap/sim/simRun.h>
 #include <gvgmap/sim/worldLoader.h>
 #include <gvgmap/topo/textIo.h>
@@ -37,6 +38,10 @@ int main(int argc, char** argv)
 	TCLAP::ValueArg<std::string> argLm(
 	    "", "landmarks", "YAML file adding landmarks to the world", false, "",
 	    "FILE", cmd);
+	TCLAP::ValueArg<double> argAuto(
+	    "", "auto-landmarks",
+	    "place landmarks on straight walls, about one per M metres (seeded)",
+	    false, 0, "M", cmd);
 	TCLAP::ValueArg<double> argMaxTime(
 	    "", "max-time", "[s] simulated time limit", false, 3600, "S", cmd);
 	TCLAP::ValueArg<std::string> argDump(
@@ -90,7 +95,18 @@ int main(int argc, char** argv)
 		sim::TWorldLoadOptions lo;
 		lo.resolution = argRes.getValue();
 		lo.landmarks_file = argLm.getValue();
-		const sim::TWorld world = sim::loadWorld(argWorld.getValue(), lo);
+		sim::TWorld world = sim::loadWorld(argWorld.getValue(), lo);
+		if (argAuto.isSet())
+		{
+			if (!(argAuto.getValue() > 0))
+				throw std::runtime_error(
+				    "--auto-landmarks: the spacing must be > 0");
+			sim::TAutoLandmarkOptions ao;
+			ao.spacing = argAuto.getValue();
+			ao.seed = opts.seed;
+			ao.robot_radius = opts.gvg.robot_radius;
+			sim::placeLandmarksAutomatically(world, ao);
+		}
 		const auto waypoints = argPath.isSet()
 		                           ? sim::loadPathFile(argPath.getValue())
 		                           : sim::parseWaypoints(argWp.getValue());

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 #include <gvgmap/sim/worldLoader.h>
 
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/serialization/CArchive.h>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -155,4 +158,48 @@ TEST(worldLoader, everyShippedWorldLoads)
 		n++;
 	}
 	EXPECT_EQ(n, 10u);
+}
+
+TEST(worldLoader, rosMapServerYamlAndMrptGridmapUseTheirOrigin)
+{
+	// 20 x 10 cells at 0.1 m, obstacle border: the free inside is
+	// [0.1, 1.9] x [0.1, 0.9] in image coordinates, shifted by the origin.
+	cv::Mat img(10, 20, CV_8UC1, cv::Scalar(254));
+	img.row(0).setTo(0);
+	img.row(9).setTo(0);
+	img.col(0).setTo(0);
+	img.col(19).setTo(0);
+	const fs::path dir = fs::temp_directory_path();
+	cv::imwrite((dir / "gvgmap_world_ros.pgm").string(), img);
+	const auto yamlFile = tmpFile(
+	    "ros.yaml",
+	    "image: gvgmap_world_ros.pgm\nresolution: 0.1\norigin: [-5.0, 2.0, "
+	    "0.0]\n"
+	    "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+	const TWorld ros = loadWorld(yamlFile);
+	EXPECT_NEAR(totalLength(ros), 5.2, 1e-6);
+	EXPECT_NEAR(ros.min_corner.x, -4.9, 1e-6);
+	EXPECT_NEAR(ros.min_corner.y, 2.1, 1e-6);
+	EXPECT_NEAR(ros.max_corner.x, -3.1, 1e-6);
+
+	// The same map as an MRPT .gridmap.gz.
+	mrpt::maps::COccupancyGridMap2D g(-5.0, -3.0, 2.0, 3.0, 0.1);
+	for (int cy = 0; cy < 10; cy++)
+		for (int cx = 0; cx < 20; cx++)
+			g.setCell(
+			    cx, cy,
+			    (cx == 0 || cy == 0 || cx == 19 || cy == 9) ? 0.0f : 1.0f);
+	const std::string gz = (dir / "gvgmap_world.gridmap.gz").string();
+	{
+		mrpt::io::CFileGZOutputStream f(gz);
+		auto arch = mrpt::serialization::archiveFrom(f);
+		arch << g;
+	}
+	const TWorld grid = loadWorld(gz);
+	EXPECT_NEAR(totalLength(grid), 5.2, 1e-6);
+	EXPECT_NEAR(grid.min_corner.x, -4.9, 1e-6);
+	EXPECT_NEAR(grid.min_corner.y, 2.1, 1e-6);
+	EXPECT_NE(
+	    errorOf(tmpFile("x.gridmap", "not a grid")).find("not an MRPT"),
+	    std::string::npos);
 }
