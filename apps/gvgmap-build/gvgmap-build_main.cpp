@@ -26,7 +26,18 @@ int main(int argc, char** argv)
 	TCLAP::SwitchArg argQuiet("q", "quiet", "no progress on stderr", cmd);
 	try
 	{
-		cmd.parse(argc, argv);
+		// MRPT's TCLAP returns false (after printing the error or the help)
+		// instead of exiting: an unknown or malformed flag must not be
+		// ignored.
+		if (!cmd.parse(argc, argv))
+		{
+			for (int i = 1; i < argc; i++)
+				if (std::string(argv[i]) == "--help" ||
+				    std::string(argv[i]) == "-h" ||
+				    std::string(argv[i]) == "--version")
+					return 0;
+			return 1;
+		}
 	}
 	catch (const TCLAP::ArgException& e)
 	{

@@ -1,0 +1,149 @@
+/* gvgmap: the closed exploration loop of section 2 of the paper: the robot
+ * builds the GVG while it moves along it.
+ *  - access: gradient ascent on the distance to the nearest obstacle (move
+ *    straight away from it) until the robot is on the local GVG;
+ *  - edge following: pure pursuit of a point `lookahead` ahead on the local
+ *    GVG of the current scan (the exact segment Voronoi of the laser
+ *    segments, gvg/localGvg.h): the robot keeps equidistant to its two
+ *    closest obstacles, in corridors and in open spaces alike;
+ *  - meet-points: the upcoming local meet-point (or dead end) is tracked
+ *    over scans in the odometry frame; the target stops on it; when the
+ *    robot arrives, the node is matched to a known one (re-visit: within
+ *    same_node_distance) or created with its exits, the arrival exit and
+ *    the edge just travelled are recorded;
+ *  - next exit: an unexplored exit of this node, else the nearest node with
+ *    one (planNextExit, Dijkstra over known edges), reached along known
+ *    edges; done when no exit is left unexplored.
+ * One scan in, one velocity command out: the same loop drives a simulated
+ * or a real base through gvg::IRobot. */
+#pragma once
+
+#include <gvgmap/gvg/IRobot.h>
+#include <gvgmap/gvg/TGvgGraph.h>
+#include <gvgmap/gvg/localGvg.h>
+#include <gvgmap/laser/scanFilter.h>
+#include <gvgmap/laser/segmentation.h>
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gvgmap::gvg
+{
+struct TExplorerOptions : public mrpt::config::CLoadableOptions
+{
+	laser::TScanFilterOptions filter;
+	laser::TSegmentationOptions segmentation;
+	TLocalGvgOptions localGvg;
+	double max_v = 0.5;             //!< [m/s]
+	double max_w = 1.0;             //!< [rad/s]
+	double lookahead = 0.7;         //!< [m] along the local GVG
+	double arrive_distance = 0.25;  //!< [m] at a meet-point
+	double leave_distance = 1.0;  //!< [m] the node just left is ignored nearer
+	double same_node_distance = 1.2;    //!< [m] re-visit gate (odometry)
+	double detect_distance = 4.0;       //!< [m] meet-points tracked nearer
+	double turn_in_place_deg = 50;      //!< larger heading errors: rotate only
+	double safety_distance = 0.35;      //!< [m] slow down nearer to an obstacle
+	double open_space_clearance = 2.0;  //!< [m] nodes typed open_space
+	/** Scans that must see a meet-point (within track_distance of the same
+	 * place) before the robot stops on it (3) */
+	int min_observations = 3;
+	double track_distance = 0.5;  //!< [m]
+	/** A meet-point must be seen this near (twice) before arrival: far
+	 * views of a wall with sparse returns show false junctions (1.6) */
+	double near_distance = 1.6;
+	/** [m] radius of the circle whose crossings by the local GVG give the
+	 * exits of a meet-point (1.0) */
+	double exit_circle_radius = 1.0;
+
+	TExplorerOptions();
+	void loadFromConfigFile(
+	    const mrpt::config::CConfigFileBase& c,
+	    const std::string& section) override;
+	void saveToConfigFile(
+	    mrpt::config::CConfigFileBase& c,
+	    const std::string& section) const override;
+};
+
+/** Pure pursuit of a target in the robot frame (the control law, exposed
+ * for tests): rotates in place when the target is more than
+ * turn_in_place_deg off the heading. */
+void steerTowards(
+    const mrpt::math::TPoint2D& targetRobotFrame, const TExplorerOptions& o,
+    double& v, double& w);
+
+/** The point `length` ahead along the local GVG pieces from the point
+ * nearest to the robot, choosing at forks the branch nearest to `heading`
+ * (robot frame) and stopping on any of `stops`. nullopt when there is no
+ * local GVG. `offset` receives the distance from the robot to it. */
+std::optional<mrpt::math::TPoint2D> gvgTarget(
+    const TLocalGvg& gvg, double heading, double length,
+    const std::vector<mrpt::math::TPoint2D>& stops, double* offset = nullptr);
+
+class CGvgExplorer
+{
+public:
+	explicit CGvgExplorer(const TExplorerOptions& o = TExplorerOptions());
+
+	/** One control step; returns the velocity command. */
+	void step(const TRobotScan& in, double& v, double& w);
+
+	bool done() const { return m_done; }
+	const TGvgGraph& graph() const { return m_graph; }
+	/** access | follow | done */
+	const std::string& mode() const { return m_mode; }
+	size_t remainingExits() const { return m_graph.countUnexploredExits(); }
+	/** Receives one line per decision (arrivals, plans), for --verbose. */
+	std::function<void(const std::string&)> logger;
+	/** Odometry poses of every step (the driven path). */
+	const std::vector<mrpt::math::TPose2D>& path() const { return m_path; }
+
+private:
+	struct TCandidate
+	{
+		mrpt::math::TPoint2D position;  //!< odometry frame
+		std::vector<double> exits;      //!< bearings, odometry frame
+		double clearance = 0;
+		bool deadEnd = false;
+		int seen = 0;  //!< scans that saw it (arrival needs min_observations)
+		int seenNear = 0;  //!< of them, within near_distance
+		/** Branch directions seen crossing a circle around it (odometry
+		 * bearing, votes): its exits, measured over the approach. */
+		std::vector<std::pair<double, int>> branchVotes;
+	};
+	void voteBranches(
+	    TCandidate& c, const TLocalGvg& L,
+	    const mrpt::math::TPose2D& pose) const;
+	std::vector<double> exitsOf(
+	    const TCandidate& c, const mrpt::math::TPose2D& pose) const;
+	void arrive(const TCandidate& c, const mrpt::math::TPose2D& pose);
+	uint32_t addOrMatchNode(
+	    const TCandidate& c, const mrpt::math::TPose2D& pose, bool& isNew);
+	void leaveThrough(uint32_t node, int exit);
+
+	TExplorerOptions m_opts;
+	TGvgGraph m_graph;
+	std::string m_mode = "access";
+	bool m_done = false;
+	double m_heading = 0;  //!< desired direction, odometry frame
+	bool m_headingSet = false;
+	/** Turning in place to the chosen exit before following it: the laser
+	 * sees only ahead, a side branch is out of view until the robot faces
+	 * it. */
+	bool m_turning = false;
+	int m_prevNode = -1, m_prevExit = -1;
+	mrpt::math::TPoint2D m_lastNodePos;
+	double m_travelled = 0;                        //!< since the last node [m]
+	std::vector<mrpt::math::TPoint2D> m_edgePath;  //!< since the last node
+	std::optional<TCandidate> m_candidate;
+	std::optional<mrpt::math::TPoint2D> m_lastTarget;  //!< odometry frame
+	std::vector<mrpt::math::TPose2D> m_path;
+	double m_time = 0;
+	/** Added to the odometry: re-localisation on known meet-points (the
+	 * robot knows where it is when it is back at a node of the graph). */
+	mrpt::math::TPoint2D m_offset{0, 0};
+};
+
+}  // namespace gvgmap::gvg

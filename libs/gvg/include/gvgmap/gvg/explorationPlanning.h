@@ -1,0 +1,31 @@
+/* gvgmap: exit bookkeeping and the choice of the next unexplored exit
+ * (paper section 2: the robot goes on until no "remaining path" is left). */
+#pragma once
+
+#include <gvgmap/gvg/TGvgGraph.h>
+
+#include <optional>
+#include <vector>
+
+namespace gvgmap::gvg
+{
+/** The exit of `node` whose bearing is nearest to `bearing` [rad]; -1 when
+ * the node has no exit. */
+int nearestExit(const TMeetPoint& node, double bearing);
+
+/** Where to go next from `start`: the nearest node (by path length over
+ * the graph's edges, Dijkstra) having an unexplored exit, and the path to
+ * it as a list of (node, exit to leave it through). Empty `path` with
+ * `goal == start`: an exit of `start` itself is unexplored; nullopt: no
+ * unexplored exit is reachable (exploration is complete). */
+struct TExplorationPlan
+{
+	uint32_t goal = 0;
+	int goalExit = -1;  //!< the unexplored exit to take at the goal
+	std::vector<std::pair<uint32_t, int>> path;  //!< (node, exit) hops
+	double length = 0;                           //!< [m] along known edges
+};
+std::optional<TExplorationPlan> planNextExit(
+    const TGvgGraph& g, uint32_t start);
+
+}  // namespace gvgmap::gvg

@@ -1,0 +1,649 @@
+#include <gvgmap/gvg/CGvgExplorer.h>
+#include <gvgmap/gvg/explorationPlanning.h>
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/core/exceptions.h>
+#include <mrpt/math/wrap2pi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace gvgmap::gvg
+{
+using mrpt::math::TPoint2D;
+using mrpt::math::TPose2D;
+using mrpt::math::wrapToPi;
+
+TExplorerOptions::TExplorerOptions()
+{
+	// The robot (0.25 m radius) passes 0.9 m doors: keep their GVG.
+	localGvg.min_clearance = 0.35;
+}
+
+void TExplorerOptions::loadFromConfigFile(
+    const mrpt::config::CConfigFileBase& c, const std::string& s)
+{
+	filter.loadFromConfigFile(c, "scan_filter");
+	segmentation.loadFromConfigFile(c, "segmentation");
+	localGvg.loadFromConfigFile(c, "local_gvg");
+	MRPT_LOAD_CONFIG_VAR(max_v, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(max_w, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(lookahead, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(arrive_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(leave_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(same_node_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(detect_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(turn_in_place_deg, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(safety_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(open_space_clearance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(min_observations, int, c, s);
+	MRPT_LOAD_CONFIG_VAR(track_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(near_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(exit_circle_radius, double, c, s);
+	ASSERT_GT_(max_v, 0.0);
+	ASSERT_GT_(max_w, 0.0);
+	ASSERT_GT_(lookahead, 0.0);
+}
+
+void TExplorerOptions::saveToConfigFile(
+    mrpt::config::CConfigFileBase& c, const std::string& s) const
+{
+	filter.saveToConfigFile(c, "scan_filter");
+	segmentation.saveToConfigFile(c, "segmentation");
+	localGvg.saveToConfigFile(c, "local_gvg");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(max_v, "[m/s] exploration speed");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(max_w, "[rad/s] turn rate limit");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(lookahead, "[m] pursuit point along the GVG");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(arrive_distance, "[m] at a meet-point");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    leave_distance, "[m] the node just left is ignored nearer than this");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(same_node_distance, "[m] re-visit gate");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    detect_distance, "[m] meet-points tracked nearer");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    turn_in_place_deg, "[deg] rotate in place above");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    safety_distance, "[m] slow down nearer to obstacles");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    open_space_clearance, "[m] nodes with this clearance are open_space");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    min_observations, "scans that must see a meet-point before arrival");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    track_distance, "[m] same meet-point across scans");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    near_distance,
+	    "[m] a meet-point must be seen this near before arrival");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    exit_circle_radius, "[m] circle whose GVG crossings are the exits");
+}
+
+void steerTowards(
+    const TPoint2D& t, const TExplorerOptions& o, double& v, double& w)
+{
+	const double d = t.norm();
+	const double alpha = std::atan2(t.y, t.x);
+	if (d < 1e-3)
+	{
+		v = w = 0;
+		return;
+	}
+	if (std::abs(alpha) > mrpt::DEG2RAD(o.turn_in_place_deg))
+	{
+		v = 0;
+		w = std::clamp(1.5 * alpha, -o.max_w, o.max_w);
+		return;
+	}
+	// Slow down on the last metre (the target stops on meet-points).
+	v = std::min(o.max_v, 0.6 * d + 0.05) * std::cos(alpha);
+	w = std::clamp(
+	    2 * v * std::sin(alpha) / std::max(d, 0.2) + 0.5 * alpha, -o.max_w,
+	    o.max_w);
+}
+
+namespace
+{
+struct TLocalGraph
+{
+	std::vector<TPoint2D> pts;
+	std::vector<std::vector<int>> adj;
+};
+
+TLocalGraph buildLocalGraph(const TLocalGvg& g)
+{
+	TLocalGraph lg;
+	std::map<std::pair<long, long>, int> index;
+	auto id = [&](const TPoint2D& p)
+	{
+		const auto key =
+		    std::make_pair(std::lround(p.x * 1000), std::lround(p.y * 1000));
+		const auto it = index.find(key);
+		if (it != index.end())
+			return it->second;
+		lg.pts.push_back(p);
+		lg.adj.emplace_back();
+		index.emplace(key, static_cast<int>(lg.pts.size() - 1));
+		return static_cast<int>(lg.pts.size() - 1);
+	};
+	for (const auto& [a, b] : g.edges)
+	{
+		const int i = id(a), j = id(b);
+		if (i == j)
+			continue;
+		lg.adj[i].push_back(j);
+		lg.adj[j].push_back(i);
+	}
+	return lg;
+}
+
+double angleOf(const TPoint2D& d)
+{
+	return std::atan2(d.y, d.x);
+}
+}  // namespace
+
+std::optional<TPoint2D> gvgTarget(
+    const TLocalGvg& gvg, double heading, double length,
+    const std::vector<TPoint2D>& stops, double* offset)
+{
+	const TLocalGraph lg = buildLocalGraph(gvg);
+	// Nearest point of the local GVG to the robot (origin).
+	double best = std::numeric_limits<double>::infinity();
+	int bi = -1, bj = -1;
+	TPoint2D q;
+	for (size_t i = 0; i < lg.pts.size(); i++)
+		for (int j : lg.adj[i])
+		{
+			if (j < static_cast<int>(i))
+				continue;
+			const TPoint2D a = lg.pts[i], b = lg.pts[j], d = b - a;
+			const double l2 = d.x * d.x + d.y * d.y;
+			const double t =
+			    l2 > 0 ? std::clamp(-(a.x * d.x + a.y * d.y) / l2, 0.0, 1.0)
+			           : 0;
+			const TPoint2D p = a + d * t;
+			if (p.norm() < best)
+			{
+				best = p.norm();
+				bi = static_cast<int>(i);
+				bj = j;
+				q = p;
+			}
+		}
+	if (bi < 0)
+		return std::nullopt;
+	if (offset)
+		*offset = best;
+	auto isStop = [&](const TPoint2D& p)
+	{
+		for (const auto& s : stops)
+			if ((s - p).norm() < 0.25)
+				return true;
+		return false;
+	};
+	// Walks `length` from q towards `next` (coming from `from`), choosing at
+	// forks the branch nearest to the heading.
+	auto walk = [&](int from, int next)
+	{
+		TPoint2D cur = q;
+		double left = length;
+		for (int guard = 0; guard < 10000; guard++)
+		{
+			const TPoint2D p = lg.pts[next];
+			const double seg = (p - cur).norm();
+			if (seg >= left)
+				return cur + (p - cur) * (left / seg);
+			left -= seg;
+			cur = p;
+			if (isStop(p))
+				return p;
+			int pick = -1;
+			double pickErr = std::numeric_limits<double>::infinity();
+			const double along = angleOf(p - lg.pts[from]);
+			for (int k : lg.adj[next])
+			{
+				if (k == from)
+					continue;
+				const double dir = angleOf(lg.pts[k] - p);
+				// Prefer the requested heading; at plain bends just go on.
+				const double err = std::abs(wrapToPi(dir - heading)) +
+				                   0.3 * std::abs(wrapToPi(dir - along));
+				if (err < pickErr)
+				{
+					pickErr = err;
+					pick = k;
+				}
+			}
+			if (pick < 0)
+				return cur;  // a leaf: the end of the GVG
+			from = next;
+			next = pick;
+		}
+		return cur;
+	};
+	// Both ways along the nearest piece; keep the one leading nearest to
+	// the heading (near a fork, the way through the fork may be the right
+	// one even if it starts backwards).
+	const TPoint2D t1 = walk(bj, bi), t2 = walk(bi, bj);
+	auto err = [&](const TPoint2D& t)
+	{
+		const TPoint2D d = t - q;
+		return d.norm() < 1e-6 ? 10.0
+		                       : std::abs(wrapToPi(angleOf(d) - heading));
+	};
+	return err(t1) <= err(t2) ? t1 : t2;
+}
+
+CGvgExplorer::CGvgExplorer(const TExplorerOptions& o) : m_opts(o) {}
+
+uint32_t CGvgExplorer::addOrMatchNode(
+    const TCandidate& c, const TPose2D& pose, bool& isNew)
+{
+	// Re-visit: the nearest known node within the gate.
+	int best = -1;
+	double bestD = m_opts.same_node_distance;
+	for (const auto& n : m_graph.nodes)
+	{
+		const double d =
+		    std::hypot(n.pose.x - c.position.x, n.pose.y - c.position.y);
+		if (d < bestD)
+		{
+			bestD = d;
+			best = static_cast<int>(n.id);
+		}
+	}
+	if (best >= 0)
+	{
+		isNew = false;
+		m_graph.nodes[best].visits++;
+		return static_cast<uint32_t>(best);
+	}
+	isNew = true;
+	TMeetPoint n;
+	n.id = static_cast<uint32_t>(m_graph.nodes.size());
+	n.pose = TPose2D(c.position.x, c.position.y, pose.phi);
+	n.mapPose = n.pose;
+	n.clearance = c.clearance;
+	n.degree = static_cast<uint32_t>(c.exits.size());
+	for (double b : c.exits)
+	{
+		TExit e;
+		e.bearing = b;
+		n.exits.push_back(e);
+	}
+	using T = laser::TMeetPointType;
+	if (c.deadEnd || n.degree == 1)
+		n.type = T::DeadEnd;
+	else if (c.clearance >= m_opts.open_space_clearance || n.degree >= 5)
+		n.type = T::OpenSpace;
+	else if (n.degree == 4)
+		n.type = T::Crossing;
+	else if (n.degree == 3)
+	{
+		// Relative to the arrival: a branch straight on -> the corridor goes
+		// on with a branch left or right; none -> the corridor ends on it.
+		T t = T::TJunctionEnd;
+		for (double b : c.exits)
+			if (std::abs(wrapToPi(b - pose.phi)) < mrpt::DEG2RAD(35.0))
+			{
+				for (double o : c.exits)
+				{
+					const double rel = wrapToPi(o - pose.phi);
+					if (rel > mrpt::DEG2RAD(45.0) && rel < mrpt::DEG2RAD(135.0))
+						t = T::TJunctionLeft;
+					if (rel < -mrpt::DEG2RAD(45.0) &&
+					    rel > -mrpt::DEG2RAD(135.0))
+						t = T::TJunctionRight;
+				}
+			}
+		n.type = t;
+	}
+	n.observations = 1;
+	n.visits = 1;
+	n.firstSeen = m_time;
+	m_graph.nodes.push_back(n);
+	return n.id;
+}
+
+void CGvgExplorer::leaveThrough(uint32_t node, int exit)
+{
+	auto& n = m_graph.nodes[node];
+	m_prevNode = static_cast<int>(node);
+	m_prevExit = exit;
+	if (exit >= 0)
+	{
+		n.exits[exit].explored = true;
+		m_heading = n.exits[exit].bearing;
+		m_headingSet = true;
+		m_turning = true;
+	}
+	m_lastNodePos = TPoint2D(n.pose.x, n.pose.y);
+	m_travelled = 0;
+	m_edgePath.clear();
+}
+
+void CGvgExplorer::voteBranches(
+    TCandidate& c, const TLocalGvg& L, const TPose2D& pose) const
+{
+	const double cs = std::cos(pose.phi), sn = std::sin(pose.phi);
+	const double dx = c.position.x - pose.x, dy = c.position.y - pose.y;
+	const TPoint2D centre(
+	    cs * dx + sn * dy, -sn * dx + cs * dy);  // robot frame
+	const double R = m_opts.exit_circle_radius;
+	std::vector<double> found;
+	for (const auto& [a, b] : L.edges)
+	{
+		const double da = (a - centre).norm(), db = (b - centre).norm();
+		if (std::abs(db - da) < 1e-9)
+			continue;
+		if ((da < R) == (db < R))
+			continue;
+		// The crossing point, by interpolation on the piece.
+		const double t = (R - da) / (db - da);
+		const TPoint2D p = a + (b - a) * t;
+		const double bearing =
+		    wrapToPi(std::atan2(p.y - centre.y, p.x - centre.x) + pose.phi);
+		bool dup = false;
+		for (double f : found)
+			dup |= std::abs(wrapToPi(f - bearing)) < 0.4;
+		if (!dup)
+			found.push_back(bearing);
+	}
+	for (double f : found)
+	{
+		bool merged = false;
+		for (auto& [b, n] : c.branchVotes)
+			if (std::abs(wrapToPi(b - f)) < 0.4)
+			{
+				b = wrapToPi(b + wrapToPi(f - b) / (n + 1));
+				n++;
+				merged = true;
+				break;
+			}
+		if (!merged)
+			c.branchVotes.push_back({f, 1});
+	}
+}
+
+std::vector<double> CGvgExplorer::exitsOf(
+    const TCandidate& c, const TPose2D& pose) const
+{
+	const double back = wrapToPi(pose.phi + M_PI);
+	std::vector<double> exits;
+	if (!c.deadEnd)
+		for (const auto& [b, n] : c.branchVotes)
+			if (n >= 2)
+				exits.push_back(b);
+	// The way we came is an exit even when it was never in view.
+	bool hasBack = false;
+	for (double e : exits)
+		hasBack |= std::abs(wrapToPi(e - back)) < 0.6;
+	if (!hasBack)
+		exits.push_back(back);
+	return exits;
+}
+
+void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
+{
+	bool isNew = false;
+	const uint32_t id = addOrMatchNode(c, pose, isNew);
+	auto& node = m_graph.nodes[id];
+	if (!isNew)
+	{
+		// Back on a known node: where the map says it is wins over the
+		// drifted odometry from now on.
+		m_offset.x += node.pose.x - c.position.x;
+		m_offset.y += node.pose.y - c.position.y;
+	}
+	// The exit we came through points back along the arrival heading.
+	const int in = nearestExit(node, pose.phi + M_PI);
+	if (m_prevNode >= 0 && in >= 0)
+	{
+		// A new edge unless we came back along a known one.
+		const bool known = node.exits[in].edge >= 0 && m_prevExit >= 0 &&
+		                   m_graph.nodes[m_prevNode].exits[m_prevExit].edge ==
+		                       node.exits[in].edge;
+		if (!known)
+		{
+			TGvgEdge e;
+			e.id = static_cast<uint32_t>(m_graph.edges.size());
+			e.from = static_cast<uint32_t>(m_prevNode);
+			e.to = id;
+			e.length = m_travelled;
+			const auto& f = m_graph.nodes[m_prevNode].pose;
+			for (const auto& p : m_edgePath)
+			{
+				// polyline in the from-node frame
+				const double dx = p.x - f.x, dy = p.y - f.y;
+				e.polyline.push_back(
+				    {std::cos(f.phi) * dx + std::sin(f.phi) * dy,
+				     -std::sin(f.phi) * dx + std::cos(f.phi) * dy});
+			}
+			mrpt::poses::CPose2D rel(node.pose - f);
+			e.relPose.mean = rel;
+			m_graph.edges.push_back(e);
+			if (m_prevExit >= 0)
+				m_graph.nodes[m_prevNode].exits[m_prevExit].edge = e.id;
+			node.exits[in].edge = e.id;
+		}
+		node.exits[in].explored = true;
+	}
+	// Next: an unexplored exit here, or the nearest node with one.
+	const auto plan = planNextExit(m_graph, id);
+	if (logger)
+	{
+		std::string ex;
+		for (const auto& e : node.exits)
+			ex += " " +
+			      std::to_string(static_cast<int>(mrpt::RAD2DEG(e.bearing))) +
+			      (e.explored ? "x" : "o");
+		logger(
+		    "t=" + std::to_string(static_cast<int>(m_time)) + " arrive " +
+		    (isNew ? "new " : "known ") + std::to_string(id) + " at (" +
+		    std::to_string(node.pose.x) + ", " + std::to_string(node.pose.y) +
+		    ") from " + std::to_string(m_prevNode) + " exits" + ex + " -> " +
+		    (plan ? "goal " + std::to_string(plan->goal) + " hops " +
+		                std::to_string(plan->path.size())
+		          : std::string("done")));
+	}
+	if (!plan)
+	{
+		m_done = true;
+		m_mode = "done";
+		m_prevNode = static_cast<int>(id);
+		return;
+	}
+	const int out =
+	    plan->path.empty() ? plan->goalExit : plan->path.front().second;
+	leaveThrough(id, out);
+}
+
+void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
+{
+	v = w = 0;
+	m_time = in.time;
+	const TPose2D pose(
+	    in.odometry.x + m_offset.x, in.odometry.y + m_offset.y,
+	    in.odometry.phi);
+	if (!m_path.empty())
+	{
+		const double d =
+		    std::hypot(pose.x - m_path.back().x, pose.y - m_path.back().y);
+		m_travelled += d;
+	}
+	m_path.push_back(pose);
+	m_edgePath.push_back({pose.x, pose.y});
+	if (m_done || !in.scan)
+		return;
+
+	const auto fs = laser::filterScan(*in.scan, m_opts.filter);
+	const auto seg = laser::segmentScan(fs, m_opts.segmentation);
+	const TLocalGvg L = computeLocalGvg(fs, seg, m_opts.localGvg);
+	const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+	auto toWorld = [&](const TPoint2D& p) {
+		return TPoint2D(pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y);
+	};
+	auto toRobot = [&](const TPoint2D& p)
+	{
+		const double dx = p.x - pose.x, dy = p.y - pose.y;
+		return TPoint2D(c * dx + s * dy, -s * dx + c * dy);
+	};
+	double nearestObstacle = std::numeric_limits<double>::infinity();
+	TPoint2D nearestPoint;
+	for (const auto& p : fs.points)
+	{
+		const TPoint2D q(p.x, p.y);
+		if (q.norm() < nearestObstacle)
+		{
+			nearestObstacle = q.norm();
+			nearestPoint = q;
+		}
+	}
+	if (!m_headingSet)
+	{
+		m_heading = pose.phi;
+		m_headingSet = true;
+	}
+
+	// Track the upcoming meet-point or dead end (odometry frame).
+	const bool justLeft =
+	    m_prevNode >= 0 &&
+	    std::hypot(pose.x - m_lastNodePos.x, pose.y - m_lastNodePos.y) <
+	        m_opts.leave_distance;
+	std::optional<TCandidate> seen;
+	double seenDist = m_opts.detect_distance;
+	auto consider = [&](const TLocalMeetPoint& m, bool deadEnd)
+	{
+		const TPoint2D pw = toWorld(m.position);
+		if (m_prevNode >= 0 &&
+		    (pw - m_lastNodePos).norm() < m_opts.leave_distance)
+			return;
+		if (m.position.x < -0.3)
+			return;  // behind
+		const double d = m.position.norm();
+		if (d >= seenDist)
+			return;
+		TCandidate cand;
+		cand.position = pw;
+		cand.clearance = m.clearance;
+		cand.deadEnd = deadEnd;
+		for (double b : m.exitBearings)
+			cand.exits.push_back(wrapToPi(b + pose.phi));
+		seen = cand;
+		seenDist = d;
+	};
+	if (!justLeft)
+	{
+		for (const auto& m : L.meetPoints)
+			consider(m, false);
+		for (const auto& m : L.deadEnds)
+			consider(m, true);
+	}
+	if (seen)
+	{
+		const double dist = seenDist;
+		if (m_candidate && (m_candidate->position - seen->position).norm() <
+		                       m_opts.track_distance)
+		{
+			// The same meet-point: average its position; keep the exits of
+			// the fullest view from afar (near it, the branch behind the
+			// robot leaves the field of view).
+			auto& c = *m_candidate;
+			c.seen++;
+			if (dist < m_opts.near_distance)
+				c.seenNear++;
+			// Near views are the accurate ones: they set the position.
+			if (dist < m_opts.near_distance || c.seenNear == 0)
+				c.position = seen->position;
+			c.clearance = seen->clearance;
+			c.deadEnd = seen->deadEnd;
+		}
+		else
+		{
+			m_candidate = seen;
+			m_candidate->seen = 1;
+			m_candidate->seenNear = dist < m_opts.near_distance ? 1 : 0;
+		}
+		if (dist < 2.5)
+			voteBranches(*m_candidate, L, pose);
+	}
+	else if (
+	    m_candidate &&
+	    (toRobot(m_candidate->position)).norm() > m_opts.detect_distance)
+		m_candidate.reset();
+
+	if (m_candidate)
+	{
+		const double d = toRobot(m_candidate->position).norm();
+		const double gate = m_candidate->deadEnd ? m_opts.arrive_distance + 0.15
+		                                         : m_opts.arrive_distance;
+		if (d < gate && m_candidate->seen >= m_opts.min_observations &&
+		    m_candidate->seenNear >= 2)
+		{
+			m_candidate->exits = exitsOf(*m_candidate, pose);
+			m_mode = "follow";
+			arrive(*m_candidate, pose);
+			m_candidate.reset();
+			if (m_done)
+				return;
+		}
+	}
+
+	if (m_turning)
+	{
+		const double err = wrapToPi(m_heading - pose.phi);
+		if (std::abs(err) > 0.2)
+		{
+			v = 0;
+			w = std::clamp(1.5 * err, -m_opts.max_w, m_opts.max_w);
+			return;
+		}
+		m_turning = false;
+	}
+	std::vector<TPoint2D> stops;
+	if (m_candidate)
+		stops.push_back(toRobot(m_candidate->position));
+	double offset = 0;
+	const auto target = gvgTarget(
+	    L, wrapToPi(m_heading - pose.phi), m_opts.lookahead, stops, &offset);
+	if (m_mode == "access")
+	{
+		if (target && offset < 0.3)
+			m_mode = "follow";
+		else
+		{
+			// Gradient ascent on the distance to the nearest obstacle.
+			if (!std::isfinite(nearestObstacle))
+				return;
+			steerTowards(nearestPoint * (-1.0 / nearestObstacle), m_opts, v, w);
+			return;
+		}
+	}
+	if (!target)
+	{
+		// The local GVG can vanish for a few scans (at the mouth of a
+		// junction the walls are at the edge of the field of view): go on
+		// to the meet-point ahead, or to the last target.
+		if (m_candidate && toRobot(m_candidate->position).norm() < 2.0)
+			steerTowards(toRobot(m_candidate->position), m_opts, v, w);
+		else if (
+		    m_lastTarget && toRobot(*m_lastTarget).norm() > 0.1 &&
+		    toRobot(*m_lastTarget).norm() < 1.5)
+			steerTowards(toRobot(*m_lastTarget), m_opts, v, w);
+		else
+			w = 0.5;  // no GVG in sight: turn to look around
+		return;
+	}
+	m_lastTarget = toWorld(*target);
+	steerTowards(*target, m_opts, v, w);
+	// Follow curves: the desired heading becomes the GVG direction here,
+	// except right after leaving a node through a chosen exit.
+	if (!justLeft && target->norm() > 0.2)
+		m_heading = wrapToPi(pose.phi + std::atan2(target->y, target->x));
+	// Near obstacles: slow down.
+	if (nearestObstacle < m_opts.safety_distance)
+		v *= std::max(
+		    0.0, (nearestObstacle - 0.2) / (m_opts.safety_distance - 0.2));
+}
+
+}  // namespace gvgmap::gvg
