@@ -10,7 +10,7 @@ if(integration_src)
     GVGMAP_BINARY_DIR="${CMAKE_BINARY_DIR}"
     GVGMAP_SENA_RAWLOG="${GVGMAP_SENA_RAWLOG}")
   # The tests run the apps: rebuild them with the libraries.
-  add_dependencies(test_integration gvgmap-build gvgmap-eval gvgmap-sim-app)
+  add_dependencies(test_integration gvgmap-build gvgmap-eval gvgmap-sim-app gvgmap-explore)
   gtest_discover_tests(test_integration DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS integration)
 endif()

@@ -16,7 +16,9 @@ namespace
 /** Library sources whose options are not gvgmap-build's (evaluation
  * baselines with their own options). */
 const std::set<std::string> kNotAppOptions = {
-    "gridVoronoi.cpp", "referenceGrid.cpp", "referenceEval.cpp"};
+    "gridVoronoi.cpp", "referenceGrid.cpp", "referenceEval.cpp",
+    // gvgmap-explore's options (config-ini/gvgmap-explore.ini)
+    "CGvgExplorer.cpp"};
 
 /** Every key name the loadFromConfigFile() of the library sources read
  * (MRPT_LOAD_CONFIG_VAR, ..._DEGREES, c.read_xxx(section, "key")). */

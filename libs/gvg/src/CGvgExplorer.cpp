@@ -225,6 +225,9 @@ std::optional<TPoint2D> gvgTarget(
 	// the heading (near a fork, the way through the fork may be the right
 	// one even if it starts backwards).
 	const TPoint2D t1 = walk(bj, bi), t2 = walk(bi, bj);
+	// The way to the meet-point ahead, when only one way reaches it.
+	if (isStop(t1) != isStop(t2))
+		return isStop(t1) ? t1 : t2;
 	auto err = [&](const TPoint2D& t)
 	{
 		const TPoint2D d = t - q;
@@ -390,10 +393,26 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	auto& node = m_graph.nodes[id];
 	if (!isNew)
 	{
-		// Back on a known node: where the map says it is wins over the
-		// drifted odometry from now on.
-		m_offset.x += node.pose.x - c.position.x;
-		m_offset.y += node.pose.y - c.position.y;
+		// Back on a known node: where the map says it is, and the bearings
+		// of its exits, win over the drifted odometry from now on.
+		double sum = 0;
+		int n = 0;
+		for (double b : c.exits)
+		{
+			const int k = nearestExit(node, b);
+			const double d = wrapToPi(node.exits[k].bearing - b);
+			if (std::abs(d) < 0.3)
+			{
+				sum += d;
+				n++;
+			}
+		}
+		const double delta = n >= 2 ? sum / n : 0.0;
+		const double cd = std::cos(delta), sd = std::sin(delta);
+		const TPose2D fix(
+		    node.pose.x - (cd * c.position.x - sd * c.position.y),
+		    node.pose.y - (sd * c.position.x + cd * c.position.y), delta);
+		m_correction = fix + m_correction;
 	}
 	// The exit we came through points back along the arrival heading.
 	const int in = nearestExit(node, pose.phi + M_PI);
@@ -462,9 +481,7 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 {
 	v = w = 0;
 	m_time = in.time;
-	const TPose2D pose(
-	    in.odometry.x + m_offset.x, in.odometry.y + m_offset.y,
-	    in.odometry.phi);
+	const TPose2D pose = m_correction + in.odometry;
 	if (!m_path.empty())
 	{
 		const double d =
@@ -556,13 +573,17 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 			if (dist < m_opts.near_distance || c.seenNear == 0)
 				c.position = seen->position;
 			c.clearance = seen->clearance;
-			c.deadEnd = seen->deadEnd;
+			if (dist < m_opts.near_distance && !seen->deadEnd) c.seenJunction++;
+			// A junction seen near is no dead end, whatever a view says.
+			c.deadEnd = seen->deadEnd && c.seenJunction == 0;
 		}
 		else
 		{
 			m_candidate = seen;
 			m_candidate->seen = 1;
 			m_candidate->seenNear = dist < m_opts.near_distance ? 1 : 0;
+			m_candidate->seenJunction =
+			    dist < m_opts.near_distance && !seen->deadEnd ? 1 : 0;
 		}
 		if (dist < 2.5)
 			voteBranches(*m_candidate, L, pose);
@@ -581,6 +602,15 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		    m_candidate->seenNear >= 2)
 		{
 			m_candidate->exits = exitsOf(*m_candidate, pose);
+			if (logger)
+			{
+				std::string vs;
+				for (const auto& [b, n] : m_candidate->branchVotes)
+					vs += " " + std::to_string(static_cast<int>(mrpt::RAD2DEG(b))) + ":" + std::to_string(n);
+				logger("candidate " + std::string(m_candidate->deadEnd ? "dead end" : "junction") +
+				       " seen " + std::to_string(m_candidate->seen) + " near " +
+				       std::to_string(m_candidate->seenNear) + " votes" + vs);
+			}
 			m_mode = "follow";
 			arrive(*m_candidate, pose);
 			m_candidate.reset();

@@ -109,6 +109,7 @@ private:
 		bool deadEnd = false;
 		int seen = 0;  //!< scans that saw it (arrival needs min_observations)
 		int seenNear = 0;  //!< of them, within near_distance
+		int seenJunction = 0;  //!< near views of degree >= 3
 		/** Branch directions seen crossing a circle around it (odometry
 		 * bearing, votes): its exits, measured over the approach. */
 		std::vector<std::pair<double, int>> branchVotes;
@@ -141,9 +142,10 @@ private:
 	std::optional<mrpt::math::TPoint2D> m_lastTarget;  //!< odometry frame
 	std::vector<mrpt::math::TPose2D> m_path;
 	double m_time = 0;
-	/** Added to the odometry: re-localisation on known meet-points (the
-	 * robot knows where it is when it is back at a node of the graph). */
-	mrpt::math::TPoint2D m_offset{0, 0};
+	/** Composed before the odometry: re-localisation on known meet-points
+	 * (back at a node of the graph, the robot knows where it is, and the
+	 * node's exits give its heading). */
+	mrpt::math::TPose2D m_correction{0, 0, 0};
 };
 
 }  // namespace gvgmap::gvg

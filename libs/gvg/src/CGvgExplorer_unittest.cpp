@@ -1,0 +1,75 @@
+#include <gtest/gtest.h>
+#include <gvgmap/gvg/CGvgExplorer.h>
+
+#include <cmath>
+
+using namespace gvgmap::gvg;
+using mrpt::math::TPoint2D;
+
+namespace
+{
+/** The local GVG of a straight corridor along the world x axis (y = 0),
+ * seen from a robot pose: pieces of 0.25 m from x - 2 to x + 6. */
+TLocalGvg corridorGvg(double x, double y, double phi)
+{
+	TLocalGvg g;
+	const double c = std::cos(phi), s = std::sin(phi);
+	auto toRobot = [&](double wx, double wy) {
+		return TPoint2D(c * (wx - x) + s * (wy - y), -s * (wx - x) + c * (wy - y));
+	};
+	for (double t = std::floor(x) - 2; t < x + 6; t += 0.25)
+		g.edges.push_back({toRobot(t, 0), toRobot(t + 0.25, 0)});
+	return g;
+}
+}  // namespace
+
+TEST(CGvgExplorer, controlLawConvergesToTheBisectorWithBoundedOvershoot)
+{
+	const TExplorerOptions o;
+	for (const auto& [y0, phi0] : {std::pair{0.8, 0.5}, {-0.6, -0.3}, {0.4, -0.4}})
+	{
+		double x = 0, y = y0, phi = phi0, maxOvershoot = 0;
+		for (int k = 0; k < 400; k++)  // 40 s at 10 Hz
+		{
+			const auto L = corridorGvg(x, y, phi);
+			const auto t = gvgTarget(L, -phi, o.lookahead, {});
+			ASSERT_TRUE(t);
+			double v, w;
+			steerTowards(*t, o, v, w);
+			x += v * std::cos(phi) * 0.1;
+			y += v * std::sin(phi) * 0.1;
+			phi += w * 0.1;
+			if (y * y0 < 0) maxOvershoot = std::max(maxOvershoot, std::abs(y));
+		}
+		EXPECT_GT(x, 10.0) << "it must make progress along the corridor";
+		EXPECT_LT(std::abs(y), 0.02) << "from y0 = " << y0;
+		EXPECT_LT(std::abs(phi), 0.02);
+		EXPECT_LT(maxOvershoot, 0.1 * std::abs(y0)) << "from y0 = " << y0;
+	}
+}
+
+TEST(CGvgExplorer, targetFollowsTheRequestedBranchAtAFork)
+{
+	// A fork 1 m ahead: one branch to the left (+y), one to the right.
+	TLocalGvg g;
+	g.edges.push_back({{-1, 0}, {1, 0}});
+	g.edges.push_back({{1, 0}, {1, 2}});
+	g.edges.push_back({{1, 0}, {1, -2}});
+	auto left = gvgTarget(g, M_PI / 2, 1.5, {});
+	auto right = gvgTarget(g, -M_PI / 2, 1.5, {});
+	ASSERT_TRUE(left && right);
+	EXPECT_NEAR(left->x, 1.0, 1e-9);
+	EXPECT_NEAR(left->y, 0.5, 1e-9);
+	EXPECT_NEAR(right->y, -0.5, 1e-9);
+	// A meet-point ahead stops the target on it.
+	auto stop = gvgTarget(g, M_PI / 2, 1.5, {{1.1, 0.05}});
+	ASSERT_TRUE(stop);
+	EXPECT_NEAR(stop->x, 1.0, 1e-9);
+	EXPECT_NEAR(stop->y, 0.0, 1e-9);
+	// Rotation in place when the target is behind.
+	const TExplorerOptions o;
+	double v, w;
+	steerTowards({-1, 0.2}, o, v, w);
+	EXPECT_EQ(v, 0.0);
+	EXPECT_GT(w, 0.0);
+}

@@ -1,0 +1,93 @@
+/* gvgmap-explore end to end on the shipped worlds it explores completely
+ * today (straight, l_turn, t_junction, crossing, dead_end), laser only, with
+ * the default sensor and odometry noise: complete, no collision, the true
+ * GVG topology, every meet-point within 0.5 m. The other worlds are not
+ * claimed (see README, Open points). */
+#include <nlohmann/json.hpp>
+
+#include "gvgmap_test_helpers.h"
+
+using namespace gvgmap::test;
+
+namespace
+{
+std::string exploreApp() { return std::string(GVGMAP_BINARY_DIR) + "/bin/gvgmap-explore"; }
+std::string world(const std::string& name)
+{
+	return std::string(GVGMAP_SOURCE_DIR) + "/share/gvgmap/worlds/" + name + ".yaml";
+}
+nlohmann::json explore(const std::string& name, const std::vector<std::string>& extra, int expectCode = 0)
+{
+	const std::string dir = freshDir("explore_" + name);
+	std::string cmd = shellQuote(exploreApp()) + " --quiet --no-camera --world " +
+	                  shellQuote(world(name)) + " --out " + shellQuote(dir + "/out");
+	bool limit = false;
+	for (const auto& a : extra)
+	{
+		cmd += " " + shellQuote(a);
+		limit |= a == "--max-time";
+	}
+	if (!limit) cmd += " --max-time 600";
+	const auto r = runShell(cmd, dir);
+	EXPECT_EQ(r.exitCode, expectCode) << name << ": " << r.err;
+	for (const auto& f : {"explore.rawlog", "ground_truth.json", "map.gvgmap", "map.json",
+	                      "map.graph", "map.3Dscene", "map.png", "report.json"})
+		EXPECT_TRUE(fs::exists(dir + "/out/" + f)) << name << ": " << f << " missing";
+	return nlohmann::json::parse(readText(dir + "/out/report.json"));
+}
+void expectPerfect(const nlohmann::json& r, const std::string& what)
+{
+	EXPECT_TRUE(r["complete"].get<bool>()) << what;
+	EXPECT_EQ(r["remaining_paths"].get<int>(), 0) << what;
+	EXPECT_EQ(r["collisions"].get<int>(), 0) << what;
+	const auto& e = r["eval"];
+	EXPECT_TRUE(e["topology_equal"].get<bool>()) << what;
+	EXPECT_DOUBLE_EQ(e["meet_points"]["precision"].get<double>(), 1.0) << what;
+	EXPECT_DOUBLE_EQ(e["meet_points"]["recall"].get<double>(), 1.0) << what;
+	EXPECT_LT(e["meet_points"]["median_error_m"].get<double>(), 0.3) << what;
+	EXPECT_GT(r["coverage"].get<double>(), 0.95) << what;
+}
+}  // namespace
+
+TEST(gvgmap_explore, simpleWorldsAreExploredCompletely)
+{
+	for (const std::string w : {"straight", "l_turn", "t_junction", "crossing", "dead_end"})
+		expectPerfect(explore(w, {"--seed", "1"}), w);
+}
+
+TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)
+{
+	for (const std::string w : {"t_junction", "crossing"})
+		expectPerfect(explore(w, {"--seed", "3"}), w + " seed 3");
+	// The shipped ini holds the defaults: the same run.
+	const auto a = explore("l_turn", {"--seed", "2"});
+	const auto b = explore("l_turn", {"--seed", "2", "--config",
+	                                  std::string(GVGMAP_SOURCE_DIR) + "/config-ini/gvgmap-explore.ini"});
+	EXPECT_EQ(a["distance_m"].get<double>(), b["distance_m"].get<double>());
+	EXPECT_EQ(a["eval"].dump(), b["eval"].dump());
+	// Off the GVG, 0.35 m from a wall and facing it: gradient ascent first.
+	const auto r = explore("straight", {"--start", "10,-0.6,-1.5"});
+	expectPerfect(r, "straight from a wall");
+	EXPECT_NEAR(r["start"][1].get<double>(), -0.6, 1e-9);
+}
+
+TEST(gvgmap_explore, badInputAndIncompleteRuns)
+{
+	const std::string dir = freshDir("explore_bad");
+	auto r = runShell(shellQuote(exploreApp()) + " --world " + shellQuote(dir + "/no.yaml") +
+	                      " --out " + shellQuote(dir + "/o"),
+	                  dir);
+	EXPECT_EQ(r.exitCode, 1);
+	EXPECT_TRUE(contains(r.err, "no.yaml")) << r.err;
+	r = runShell(shellQuote(exploreApp()) + " --world " + shellQuote(world("straight")) +
+	                 " --out " + shellQuote(dir + "/o") + " --start 1,2 --quiet",
+	             dir);
+	EXPECT_EQ(r.exitCode, 1);
+	EXPECT_TRUE(contains(r.err, "--start")) << r.err;
+	r = runShell(shellQuote(exploreApp()) + " --bogus", dir);
+	EXPECT_EQ(r.exitCode, 1);
+	// A time limit too short: outputs written, exit 2, "complete": false.
+	const auto rep = explore("crossing", {"--max-time", "20"}, 2);
+	EXPECT_FALSE(rep["complete"].get<bool>());
+	EXPECT_NEAR(rep["sim_time_s"].get<double>(), 20.0, 0.2);
+}
