@@ -11,28 +11,38 @@ using namespace gvgmap::test;
 
 namespace
 {
-std::string exploreApp() { return std::string(GVGMAP_BINARY_DIR) + "/bin/gvgmap-explore"; }
+std::string exploreApp()
+{
+	return std::string(GVGMAP_BINARY_DIR) + "/bin/gvgmap-explore";
+}
 std::string world(const std::string& name)
 {
-	return std::string(GVGMAP_SOURCE_DIR) + "/share/gvgmap/worlds/" + name + ".yaml";
+	return std::string(GVGMAP_SOURCE_DIR) + "/share/gvgmap/worlds/" + name +
+	       ".yaml";
 }
-nlohmann::json explore(const std::string& name, const std::vector<std::string>& extra, int expectCode = 0)
+nlohmann::json explore(
+    const std::string& name, const std::vector<std::string>& extra,
+    int expectCode = 0)
 {
 	const std::string dir = freshDir("explore_" + name);
-	std::string cmd = shellQuote(exploreApp()) + " --quiet --no-camera --world " +
-	                  shellQuote(world(name)) + " --out " + shellQuote(dir + "/out");
+	std::string cmd =
+	    shellQuote(exploreApp()) + " --quiet --no-camera --world " +
+	    shellQuote(world(name)) + " --out " + shellQuote(dir + "/out");
 	bool limit = false;
 	for (const auto& a : extra)
 	{
 		cmd += " " + shellQuote(a);
 		limit |= a == "--max-time";
 	}
-	if (!limit) cmd += " --max-time 600";
+	if (!limit)
+		cmd += " --max-time 600";
 	const auto r = runShell(cmd, dir);
 	EXPECT_EQ(r.exitCode, expectCode) << name << ": " << r.err;
-	for (const auto& f : {"explore.rawlog", "ground_truth.json", "map.gvgmap", "map.json",
-	                      "map.graph", "map.3Dscene", "map.png", "report.json"})
-		EXPECT_TRUE(fs::exists(dir + "/out/" + f)) << name << ": " << f << " missing";
+	for (const auto& f :
+	     {"explore.rawlog", "ground_truth.json", "map.gvgmap", "map.json",
+	      "map.graph", "map.3Dscene", "map.png", "report.json"})
+		EXPECT_TRUE(fs::exists(dir + "/out/" + f))
+		    << name << ": " << f << " missing";
 	return nlohmann::json::parse(readText(dir + "/out/report.json"));
 }
 void expectPerfect(const nlohmann::json& r, const std::string& what)
@@ -51,18 +61,22 @@ void expectPerfect(const nlohmann::json& r, const std::string& what)
 
 TEST(gvgmap_explore, simpleWorldsAreExploredCompletely)
 {
-	for (const std::string w : {"straight", "l_turn", "t_junction", "crossing", "dead_end"})
+	for (const std::string w :
+	     {"straight", "l_turn", "t_junction", "crossing", "dead_end"})
 		expectPerfect(explore(w, {"--seed", "1"}), w);
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)
 {
 	for (const std::string w : {"t_junction", "crossing"})
-		expectPerfect(explore(w, {"--seed", "3"}), w + " seed 3");
+		for (const std::string seed : {"2", "4"})
+			expectPerfect(explore(w, {"--seed", seed}), w + " seed " + seed);
 	// The shipped ini holds the defaults: the same run.
 	const auto a = explore("l_turn", {"--seed", "2"});
-	const auto b = explore("l_turn", {"--seed", "2", "--config",
-	                                  std::string(GVGMAP_SOURCE_DIR) + "/config-ini/gvgmap-explore.ini"});
+	const auto b = explore(
+	    "l_turn",
+	    {"--seed", "2", "--config",
+	     std::string(GVGMAP_SOURCE_DIR) + "/config-ini/gvgmap-explore.ini"});
 	EXPECT_EQ(a["distance_m"].get<double>(), b["distance_m"].get<double>());
 	EXPECT_EQ(a["eval"].dump(), b["eval"].dump());
 	// Off the GVG, 0.35 m from a wall and facing it: gradient ascent first.
@@ -74,14 +88,16 @@ TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)
 TEST(gvgmap_explore, badInputAndIncompleteRuns)
 {
 	const std::string dir = freshDir("explore_bad");
-	auto r = runShell(shellQuote(exploreApp()) + " --world " + shellQuote(dir + "/no.yaml") +
-	                      " --out " + shellQuote(dir + "/o"),
-	                  dir);
+	auto r = runShell(
+	    shellQuote(exploreApp()) + " --world " + shellQuote(dir + "/no.yaml") +
+	        " --out " + shellQuote(dir + "/o"),
+	    dir);
 	EXPECT_EQ(r.exitCode, 1);
 	EXPECT_TRUE(contains(r.err, "no.yaml")) << r.err;
-	r = runShell(shellQuote(exploreApp()) + " --world " + shellQuote(world("straight")) +
-	                 " --out " + shellQuote(dir + "/o") + " --start 1,2 --quiet",
-	             dir);
+	r = runShell(
+	    shellQuote(exploreApp()) + " --world " + shellQuote(world("straight")) +
+	        " --out " + shellQuote(dir + "/o") + " --start 1,2 --quiet",
+	    dir);
 	EXPECT_EQ(r.exitCode, 1);
 	EXPECT_TRUE(contains(r.err, "--start")) << r.err;
 	r = runShell(shellQuote(exploreApp()) + " --bogus", dir);

@@ -19,6 +19,9 @@ TExplorerOptions::TExplorerOptions()
 {
 	// The robot (0.25 m radius) passes 0.9 m doors: keep their GVG.
 	localGvg.min_clearance = 0.35;
+	// Far returns only lengthen the Voronoi edges to check (the cost of the
+	// local GVG); the control needs the next few metres.
+	filter.max_use_range = 10.0;
 }
 
 void TExplorerOptions::loadFromConfigFile(
@@ -39,6 +42,8 @@ void TExplorerOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(open_space_clearance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(min_observations, int, c, s);
 	MRPT_LOAD_CONFIG_VAR(track_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(recompute_travel, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(recompute_rotation_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(near_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(exit_circle_radius, double, c, s);
 	ASSERT_GT_(max_v, 0.0);
@@ -493,9 +498,45 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 	if (m_done || !in.scan)
 		return;
 
-	const auto fs = laser::filterScan(*in.scan, m_opts.filter);
-	const auto seg = laser::segmentScan(fs, m_opts.segmentation);
-	const TLocalGvg L = computeLocalGvg(fs, seg, m_opts.localGvg);
+	// The local GVG, recomputed after some motion and moved into the
+	// current robot frame in between.
+	const bool recompute =
+	    !m_gvgPose ||
+	    std::hypot(pose.x - m_gvgPose->x, pose.y - m_gvgPose->y) >=
+	        m_opts.recompute_travel ||
+	    std::abs(wrapToPi(pose.phi - m_gvgPose->phi)) >=
+	        mrpt::DEG2RAD(m_opts.recompute_rotation_deg);
+	if (recompute)
+	{
+		m_scan = laser::filterScan(*in.scan, m_opts.filter);
+		const auto seg = laser::segmentScan(m_scan, m_opts.segmentation);
+		m_gvg = computeLocalGvg(m_scan, seg, m_opts.localGvg);
+		m_gvgPose = pose;
+	}
+	const laser::TFilteredScan& fs = m_scan;
+	TLocalGvg L = m_gvg;
+	if (!recompute)
+	{
+		const TPose2D rel = pose - *m_gvgPose;  // now, in the GVG's frame
+		const double rc = std::cos(rel.phi), rs = std::sin(rel.phi);
+		auto move = [&](const TPoint2D& p)
+		{
+			const double dx = p.x - rel.x, dy = p.y - rel.y;
+			return TPoint2D(rc * dx + rs * dy, -rs * dx + rc * dy);
+		};
+		for (auto& [a, b] : L.edges)
+		{
+			a = move(a);
+			b = move(b);
+		}
+		for (auto* list : {&L.meetPoints, &L.deadEnds})
+			for (auto& m : *list)
+			{
+				m.position = move(m.position);
+				for (auto& b : m.exitBearings)
+					b = wrapToPi(b - rel.phi);
+			}
+	}
 	const double c = std::cos(pose.phi), s = std::sin(pose.phi);
 	auto toWorld = [&](const TPoint2D& p) {
 		return TPoint2D(pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y);
@@ -573,7 +614,8 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 			if (dist < m_opts.near_distance || c.seenNear == 0)
 				c.position = seen->position;
 			c.clearance = seen->clearance;
-			if (dist < m_opts.near_distance && !seen->deadEnd) c.seenJunction++;
+			if (dist < m_opts.near_distance && !seen->deadEnd)
+				c.seenJunction++;
 			// A junction seen near is no dead end, whatever a view says.
 			c.deadEnd = seen->deadEnd && c.seenJunction == 0;
 		}
@@ -606,10 +648,15 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 			{
 				std::string vs;
 				for (const auto& [b, n] : m_candidate->branchVotes)
-					vs += " " + std::to_string(static_cast<int>(mrpt::RAD2DEG(b))) + ":" + std::to_string(n);
-				logger("candidate " + std::string(m_candidate->deadEnd ? "dead end" : "junction") +
-				       " seen " + std::to_string(m_candidate->seen) + " near " +
-				       std::to_string(m_candidate->seenNear) + " votes" + vs);
+					vs += " " +
+					      std::to_string(static_cast<int>(mrpt::RAD2DEG(b))) +
+					      ":" + std::to_string(n);
+				logger(
+				    "candidate " +
+				    std::string(
+				        m_candidate->deadEnd ? "dead end" : "junction") +
+				    " seen " + std::to_string(m_candidate->seen) + " near " +
+				    std::to_string(m_candidate->seenNear) + " votes" + vs);
 			}
 			m_mode = "follow";
 			arrive(*m_candidate, pose);

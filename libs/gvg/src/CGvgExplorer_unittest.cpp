@@ -15,7 +15,8 @@ TLocalGvg corridorGvg(double x, double y, double phi)
 	TLocalGvg g;
 	const double c = std::cos(phi), s = std::sin(phi);
 	auto toRobot = [&](double wx, double wy) {
-		return TPoint2D(c * (wx - x) + s * (wy - y), -s * (wx - x) + c * (wy - y));
+		return TPoint2D(
+		    c * (wx - x) + s * (wy - y), -s * (wx - x) + c * (wy - y));
 	};
 	for (double t = std::floor(x) - 2; t < x + 6; t += 0.25)
 		g.edges.push_back({toRobot(t, 0), toRobot(t + 0.25, 0)});
@@ -26,7 +27,8 @@ TLocalGvg corridorGvg(double x, double y, double phi)
 TEST(CGvgExplorer, controlLawConvergesToTheBisectorWithBoundedOvershoot)
 {
 	const TExplorerOptions o;
-	for (const auto& [y0, phi0] : {std::pair{0.8, 0.5}, {-0.6, -0.3}, {0.4, -0.4}})
+	for (const auto& [y0, phi0] :
+	     {std::pair{0.8, 0.5}, {-0.6, -0.3}, {0.4, -0.4}})
 	{
 		double x = 0, y = y0, phi = phi0, maxOvershoot = 0;
 		for (int k = 0; k < 400; k++)  // 40 s at 10 Hz
@@ -39,7 +41,8 @@ TEST(CGvgExplorer, controlLawConvergesToTheBisectorWithBoundedOvershoot)
 			x += v * std::cos(phi) * 0.1;
 			y += v * std::sin(phi) * 0.1;
 			phi += w * 0.1;
-			if (y * y0 < 0) maxOvershoot = std::max(maxOvershoot, std::abs(y));
+			if (y * y0 < 0)
+				maxOvershoot = std::max(maxOvershoot, std::abs(y));
 		}
 		EXPECT_GT(x, 10.0) << "it must make progress along the corridor";
 		EXPECT_LT(std::abs(y), 0.02) << "from y0 = " << y0;

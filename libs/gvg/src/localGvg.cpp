@@ -82,7 +82,9 @@ double distPointSegment(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b)
 	const double L2 = d.sqrNorm();
 	double t = L2 > 0 ? ((p.x - a.x) * d.x + (p.y - a.y) * d.y) / L2 : 0;
 	t = std::clamp(t, 0.0, 1.0);
-	return (p - (a + d * t)).norm();
+	// sqrt, not hypot (norm()): this is the hot loop of the local GVG.
+	const double ex = p.x - (a.x + d.x * t), ey = p.y - (a.y + d.y * t);
+	return std::sqrt(ex * ex + ey * ey);
 }
 
 long long cross(const IPoint& o, const IPoint& a, const IPoint& b)
@@ -132,7 +134,7 @@ struct TVisibility
 	bool operator()(const TPoint2D& p) const
 	{
 		const double dx = p.x - scan.sensorX, dy = p.y - scan.sensorY;
-		const double r = std::hypot(dx, dy);
+		const double r = std::sqrt(dx * dx + dy * dy);
 		if (r > maxRange)
 			return false;
 		if (r < 0.05)
@@ -279,7 +281,10 @@ TLocalGvg computeLocalGvg(
 	    [&](const bp::voronoi_cell<double>& c, const TPoint2D& q)
 	{
 		if (c.contains_point())
-			return (q - toMetres(sitePoint(c))).norm();
+		{
+			const TPoint2D d = q - toMetres(sitePoint(c));
+			return std::sqrt(d.x * d.x + d.y * d.y);
+		}
 		const auto& s = segs[c.source_index() - points.size()];
 		return distPointSegment(q, toMetres(s.low()), toMetres(s.high()));
 	};

@@ -133,8 +133,10 @@ TExploreResult runExploration(
 	session.finish();
 
 	gvg::TGvgGraph graph = explorer.graph();
-	res.complete = explorer.done();
 	res.remainingPaths = graph.countUnexploredExits();
+	// The explorer stops when no unexplored exit is reachable; complete
+	// means none is left at all.
+	res.complete = explorer.done() && res.remainingPaths == 0;
 	res.collisions = session.collisions();
 	res.nodes = graph.nodes.size();
 	res.edges = graph.edges.size();

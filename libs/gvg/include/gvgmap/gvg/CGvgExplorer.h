@@ -51,6 +51,11 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	 * place) before the robot stops on it (3) */
 	int min_observations = 3;
 	double track_distance = 0.5;  //!< [m]
+	/** The local GVG (the costly part of a step) is recomputed after this
+	 * much motion, and reused, moved into the robot frame, in between
+	 * (0.08 m, 4.5 deg) */
+	double recompute_travel = 0.08;
+	double recompute_rotation_deg = 4.5;
 	/** A meet-point must be seen this near (twice) before arrival: far
 	 * views of a wall with sparse returns show false junctions (1.6) */
 	double near_distance = 1.6;
@@ -108,7 +113,7 @@ private:
 		double clearance = 0;
 		bool deadEnd = false;
 		int seen = 0;  //!< scans that saw it (arrival needs min_observations)
-		int seenNear = 0;  //!< of them, within near_distance
+		int seenNear = 0;      //!< of them, within near_distance
 		int seenJunction = 0;  //!< near views of degree >= 3
 		/** Branch directions seen crossing a circle around it (odometry
 		 * bearing, votes): its exits, measured over the approach. */
@@ -140,6 +145,9 @@ private:
 	std::vector<mrpt::math::TPoint2D> m_edgePath;  //!< since the last node
 	std::optional<TCandidate> m_candidate;
 	std::optional<mrpt::math::TPoint2D> m_lastTarget;  //!< odometry frame
+	TLocalGvg m_gvg;  //!< last computed local GVG, robot frame at m_gvgPose
+	std::optional<mrpt::math::TPose2D> m_gvgPose;
+	laser::TFilteredScan m_scan;  //!< the scan of m_gvg
 	std::vector<mrpt::math::TPose2D> m_path;
 	double m_time = 0;
 	/** Composed before the odometry: re-localisation on known meet-points
