@@ -640,7 +640,12 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		const double d = toRobot(m_candidate->position).norm();
 		const double gate = m_candidate->deadEnd ? m_opts.arrive_distance + 0.15
 		                                         : m_opts.arrive_distance;
-		if (d < gate && m_candidate->seen >= m_opts.min_observations &&
+		// Arrived: on it, or just past it (the pursuit may round a corner
+		// a little away from the vertex).
+		const bool passed =
+		    toRobot(m_candidate->position).x < 0 && d < 2.5 * gate;
+		if ((d < gate || passed) &&
+		    m_candidate->seen >= m_opts.min_observations &&
 		    m_candidate->seenNear >= 2)
 		{
 			m_candidate->exits = exitsOf(*m_candidate, pose);
