@@ -3,6 +3,7 @@
  * with the default sensor and odometry noise: complete, no collision, the true
  * GVG topology, every meet-point within 0.5 m. The other worlds are not
  * claimed (see README, Open points). */
+#include <cctype>
 #include <nlohmann/json.hpp>
 
 #include "gvgmap_test_helpers.h"
@@ -24,7 +25,12 @@ nlohmann::json explore(
     const std::string& name, const std::vector<std::string>& extra,
     int expectCode = 0)
 {
-	const std::string dir = freshDir("explore_" + name);
+	// One folder per run: ctest -j runs these tests in parallel.
+	std::string tag = name;
+	for (const auto& a : extra)
+		for (char ch : a)
+			tag += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+	const std::string dir = freshDir("explore_" + tag.substr(0, 120));
 	std::string cmd =
 	    shellQuote(exploreApp()) + " --quiet --no-camera --world " +
 	    shellQuote(world(name)) + " --out " + shellQuote(dir + "/out");
