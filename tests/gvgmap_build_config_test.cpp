@@ -25,8 +25,8 @@ const std::set<std::string> kNotAppOptions = {
 /** Option keys read by the sources of the given libraries (default: what
  * gvgmap-build uses; libs/sim holds gvgmap-sim's options). */
 std::set<std::string> keysReadBySources(
-    bool appOptionsOnly,
-    const std::set<std::string>& libs = {"laser", "gvg", "topo", "obs", "mapping"})
+    bool appOptionsOnly, const std::set<std::string>& libs = {
+                             "laser", "gvg", "topo", "obs", "mapping"})
 {
 	const std::regex loadVar(R"(MRPT_LOAD_CONFIG_VAR\s*\(\s*(\w+))");
 	const std::regex loadDeg(
@@ -41,7 +41,8 @@ std::set<std::string> keysReadBySources(
 		const std::string name = e.path().filename().string();
 		if (e.path().extension() != ".cpp" ||
 		    e.path().parent_path().filename() != "src" ||
-		    !libs.count(e.path().parent_path().parent_path().filename().string()) ||
+		    !libs.count(
+		        e.path().parent_path().parent_path().filename().string()) ||
 		    contains(name, "_unittest") ||
 		    (appOptionsOnly && kNotAppOptions.count(name)))
 			continue;
@@ -218,5 +219,6 @@ TEST(GvgmapSimConfig, writeConfigWritesEveryOption)
 		EXPECT_TRUE(written.count(k))
 		    << "option '" << k << "' is read but not written by --write-config";
 	for (const auto& k : written)
-		EXPECT_TRUE(read.count(k)) << "option '" << k << "' is written but never read";
+		EXPECT_TRUE(read.count(k))
+		    << "option '" << k << "' is written but never read";
 }

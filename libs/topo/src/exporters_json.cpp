@@ -7,14 +7,17 @@
 #include <numeric>
 #include <string>
 
-#include "internal.h"
 #include <gvgmap/topo/textIo.h>
+#include "internal.h"
 
 namespace gvgmap::topo
 {
 namespace
 {
-void num(std::string& o, double v) { o += jsonNumber(v); }
+void num(std::string& o, double v)
+{
+	o += jsonNumber(v);
+}
 
 void num(std::string& o, uint32_t v)
 {
@@ -29,7 +32,10 @@ void boolean(std::string& o, bool v)
 	o += v ? "true" : "false";
 }
 
-void str(std::string& o, const std::string& s) { o += jsonQuote(s); }
+void str(std::string& o, const std::string& s)
+{
+	o += jsonQuote(s);
+}
 
 void key(std::string& o, const char* k)
 {
