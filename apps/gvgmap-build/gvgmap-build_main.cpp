@@ -2,8 +2,10 @@
 #include <gvgmap/mapping/CMapBuilderApp.h>
 #include <gvgmap/topo/textIo.h>
 #include <mrpt/3rdparty/tclap/CmdLine.h>
+
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/core/exceptions.h>
+#include "../common/parseCommandLine.h"
 
 #include <csignal>
 #include <filesystem>
@@ -24,27 +26,9 @@ int main(int argc, char** argv)
 	    "c", "config", "ini file (config-ini/gvgmap-build.ini)", false, "",
 	    "FILE.ini", cmd);
 	TCLAP::SwitchArg argQuiet("q", "quiet", "no progress on stderr", cmd);
-	try
-	{
-		// MRPT's TCLAP returns false (after printing the error or the help)
-		// instead of exiting: an unknown or malformed flag must not be
-		// ignored.
-		if (!cmd.parse(argc, argv))
-		{
-			for (int i = 1; i < argc; i++)
-				if (std::string(argv[i]) == "--help" ||
-				    std::string(argv[i]) == "-h" ||
-				    std::string(argv[i]) == "--version")
-					return 0;
-			return 1;
-		}
-	}
-	catch (const TCLAP::ArgException& e)
-	{
-		std::cerr << "gvgmap-build: " << e.error() << " (" << e.argId()
-		          << ")\n";
-		return 1;
-	}
+	if (const auto code =
+	        gvgmap::apps::parseCommandLine(cmd, argc, argv, "gvgmap-build"))
+		return *code;
 	gvgmap::mapping::CMapBuilderApp app;
 	app.quiet = argQuiet.getValue();
 	try

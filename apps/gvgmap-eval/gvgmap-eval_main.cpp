@@ -9,6 +9,8 @@
 #include <gvgmap/topo/textIo.h>
 #include <mrpt/3rdparty/tclap/CmdLine.h>
 
+#include "../common/parseCommandLine.h"
+
 #include <iostream>
 #include <stdexcept>
 
@@ -37,26 +39,9 @@ int main(int argc, char** argv)
 	    "j", "json", "write the metrics here", false, "", "OUT", cmd);
 	TCLAP::ValueArg<std::string> argPng(
 	    "", "png", "overlay picture", false, "", "OUT.png", cmd);
-	try
-	{
-		// MRPT's TCLAP returns false (after printing the error or the help)
-		// instead of exiting: an unknown or malformed flag must not be
-		// ignored.
-		if (!cmd.parse(argc, argv))
-		{
-			for (int i = 1; i < argc; i++)
-				if (std::string(argv[i]) == "--help" ||
-				    std::string(argv[i]) == "-h" ||
-				    std::string(argv[i]) == "--version")
-					return 0;
-			return 1;
-		}
-	}
-	catch (const TCLAP::ArgException& e)
-	{
-		std::cerr << "gvgmap-eval: " << e.error() << " (" << e.argId() << ")\n";
-		return 1;
-	}
+	if (const auto code =
+	        gvgmap::apps::parseCommandLine(cmd, argc, argv, "gvgmap-eval"))
+		return *code;
 	if (argLog.isSet() == argGt.isSet())
 	{
 		std::cerr << "gvgmap-eval: give exactly one of --reference-log LOG "

@@ -5,7 +5,9 @@
 #include <gvgmap/sim/worldLoader.h>
 #include <gvgmap/topo/textIo.h>
 #include <mrpt/3rdparty/tclap/CmdLine.h>
+
 #include <mrpt/config/CConfigFile.h>
+#include "../common/parseCommandLine.h"
 
 #include <csignal>
 #include <filesystem>
@@ -48,26 +50,9 @@ int main(int argc, char** argv)
 	    "", "write-config", "write every option with its default and exit",
 	    false, "", "FILE.ini", cmd);
 	TCLAP::SwitchArg argQuiet("q", "quiet", "no progress on stderr", cmd);
-	try
-	{
-		// MRPT's TCLAP returns false (after printing the error or the help)
-		// instead of exiting: an unknown or malformed flag must not be
-		// ignored.
-		if (!cmd.parse(argc, argv))
-		{
-			for (int i = 1; i < argc; i++)
-				if (std::string(argv[i]) == "--help" ||
-				    std::string(argv[i]) == "-h" ||
-				    std::string(argv[i]) == "--version")
-					return 0;
-			return 1;
-		}
-	}
-	catch (const TCLAP::ArgException& e)
-	{
-		std::cerr << "gvgmap-sim: " << e.error() << " (" << e.argId() << ")\n";
-		return 1;
-	}
+	if (const auto code =
+	        gvgmap::apps::parseCommandLine(cmd, argc, argv, "gvgmap-sim"))
+		return *code;
 	using namespace gvgmap;
 	try
 	{
