@@ -529,13 +529,10 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 			a = move(a);
 			b = move(b);
 		}
+		// Only positions are used: exits come from the branch votes.
 		for (auto* list : {&L.meetPoints, &L.deadEnds})
 			for (auto& m : *list)
-			{
 				m.position = move(m.position);
-				for (auto& b : m.exitBearings)
-					b = wrapToPi(b - rel.phi);
-			}
 	}
 	const double c = std::cos(pose.phi), s = std::sin(pose.phi);
 	auto toWorld = [&](const TPoint2D& p) {
@@ -585,8 +582,6 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		cand.position = pw;
 		cand.clearance = m.clearance;
 		cand.deadEnd = deadEnd;
-		for (double b : m.exitBearings)
-			cand.exits.push_back(wrapToPi(b + pose.phi));
 		seen = cand;
 		seenDist = d;
 	};

@@ -1,3 +1,4 @@
+#include <gvgmap/gvg/geometry.h>
 #include <gvgmap/gvg/localGvg.h>
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/core/exceptions.h>
@@ -74,17 +75,6 @@ TPoint2D toMetres(double x, double y)
 TPoint2D toMetres(const IPoint& p)
 {
 	return toMetres(p.x(), p.y());
-}
-
-double distPointSegment(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b)
-{
-	const TPoint2D d = b - a;
-	const double L2 = d.sqrNorm();
-	double t = L2 > 0 ? ((p.x - a.x) * d.x + (p.y - a.y) * d.y) / L2 : 0;
-	t = std::clamp(t, 0.0, 1.0);
-	// sqrt, not hypot (norm()): this is the hot loop of the local GVG.
-	const double ex = p.x - (a.x + d.x * t), ey = p.y - (a.y + d.y * t);
-	return std::sqrt(ex * ex + ey * ey);
 }
 
 long long cross(const IPoint& o, const IPoint& a, const IPoint& b)
@@ -251,7 +241,7 @@ TLocalGvg computeLocalGvg(
 	        [&](const IPoint& p)
 	        {
 		        for (const auto& s : segs)
-			        if (distPointSegment(
+			        if (distancePointSegment(
 			                toMetres(p), toMetres(s.low()),
 			                toMetres(s.high())) < 0.005)
 				        return true;
@@ -286,7 +276,7 @@ TLocalGvg computeLocalGvg(
 			return std::sqrt(d.x * d.x + d.y * d.y);
 		}
 		const auto& s = segs[c.source_index() - points.size()];
-		return distPointSegment(q, toMetres(s.low()), toMetres(s.high()));
+		return distancePointSegment(q, toMetres(s.low()), toMetres(s.high()));
 	};
 	const TVisibility visible{scan, o.visibility_margin, o.max_range};
 

@@ -1,3 +1,4 @@
+#include <gvgmap/gvg/geometry.h>
 #include <gvgmap/gvg/referenceGrid.h>
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/core/exceptions.h>
@@ -87,17 +88,6 @@ double beamBearing(const TPosedScan& s, size_t i)
 	return s.angleFirst + (n > 1 ? s.aperture * i / (n - 1) : 0.0);
 }
 
-double pointSegmentDistance(
-    const mrpt::math::TPoint2D& p, const mrpt::math::TPoint2D& a,
-    const mrpt::math::TPoint2D& b)
-{
-	const double ex = b.x - a.x, ey = b.y - a.y;
-	const double l2 = ex * ex + ey * ey;
-	double t = 0;
-	if (l2 > 0)
-		t = std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / l2, 0.0, 1.0);
-	return std::hypot(p.x - (a.x + t * ex), p.y - (a.y + t * ey));
-}
 }  // namespace
 
 cv::Mat1b buildFreeMaskFromScans(
@@ -277,7 +267,7 @@ std::vector<TGridJunction> junctionsNearPath(
 				if (it == buckets.end())
 					continue;
 				for (size_t k : it->second)
-					if (pointSegmentDistance(jn.pos, path[k], segEnd(k)) <=
+					if (distancePointSegment(jn.pos, path[k], segEnd(k)) <=
 					    maxDist)
 					{
 						near = true;

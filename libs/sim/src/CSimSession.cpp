@@ -1,3 +1,4 @@
+#include <gvgmap/gvg/geometry.h>
 #include <gvgmap/sim/CSimSession.h>
 #include <gvgmap/topo/textIo.h>
 #include <mrpt/config/CConfigFileBase.h>
@@ -62,14 +63,6 @@ void TSimOptions::saveToConfigFile(
 
 namespace
 {
-double distPointSegment(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b)
-{
-	const TPoint2D d = b - a;
-	const double l2 = d.x * d.x + d.y * d.y;
-	double t = l2 > 0 ? ((p.x - a.x) * d.x + (p.y - a.y) * d.y) / l2 : 0;
-	t = std::clamp(t, 0.0, 1.0);
-	return (p - (a + d * t)).norm();
-}
 
 std::string poseJson(const mrpt::poses::CPose3D& p)
 {
@@ -129,7 +122,7 @@ double CSimSession::clearance() const
 	const auto p = m_robot.truePose();
 	double best = std::numeric_limits<double>::infinity();
 	for (const auto& w : m_world.walls)
-		best = std::min(best, distPointSegment({p.x, p.y}, w.a, w.b));
+		best = std::min(best, gvg::distancePointSegment({p.x, p.y}, w.a, w.b));
 	return best;
 }
 

@@ -1,3 +1,4 @@
+#include <gvgmap/gvg/geometry.h>
 #include <gvgmap/sim/freeSpace.h>
 #include <gvgmap/sim/groundTruthGvg.h>
 #include <gvgmap/topo/textIo.h>
@@ -94,15 +95,6 @@ double crossD(const TPoint2D& a, const TPoint2D& b)
 double dotD(const TPoint2D& a, const TPoint2D& b)
 {
 	return a.x * b.x + a.y * b.y;
-}
-
-double distPointSegment(const TPoint2D& p, const TPoint2D& a, const TPoint2D& b)
-{
-	const TPoint2D d = b - a;
-	const double L2 = d.sqrNorm();
-	double t = L2 > 0 ? dotD(p - a, d) / L2 : 0;
-	t = std::clamp(t, 0.0, 1.0);
-	return (p - (a + d * t)).norm();
 }
 
 TPoint2D toMetres(const IPoint& p)
@@ -252,7 +244,7 @@ std::vector<ISegment> wallSites(
 		const double L = (segs[i].b - segs[i].a).norm();
 		const double t = param(i, p);
 		return t * L > snapTol && (1 - t) * L > snapTol &&
-		       distPointSegment(p, segs[i].a, segs[i].b) <= snapTol;
+		       gvg::distancePointSegment(p, segs[i].a, segs[i].b) <= snapTol;
 	};
 	forOverlappingPairs(
 	    segs, snapTol,
@@ -566,7 +558,8 @@ TTrueGvg computeGroundTruthGvg(const TWorld& world, const TTrueGvgOptions& o)
 		if (c.contains_point())
 			return (q - sitePoint(c)).norm();
 		const auto& s = segs[c.source_index()];
-		return distPointSegment(q, toMetres(s.low()), toMetres(s.high()));
+		return gvg::distancePointSegment(
+		    q, toMetres(s.low()), toMetres(s.high()));
 	};
 
 	// 2. The kept pieces of the primary edges.
