@@ -1,5 +1,6 @@
 /* gvgmap-explore end to end on the shipped worlds it explores completely
- * today (straight, l_turn, t_junction, crossing, dead_end, loop), laser only,
+ * today (straight, l_turn, t_junction, crossing, dead_end, obstacle, loop),
+ * laser only,
  * with the default sensor and odometry noise: complete, no collision, the true
  * GVG topology, every meet-point within 0.5 m. The other worlds are not
  * claimed (see README, Open points). */
@@ -70,6 +71,18 @@ TEST(gvgmap_explore, simpleWorldsAreExploredCompletely)
 	for (const std::string w :
 	     {"straight", "l_turn", "t_junction", "crossing", "dead_end"})
 		expectPerfect(explore(w, {"--seed", "1"}), w);
+}
+
+TEST(gvgmap_explore, boxInACorridorAndALoop)
+{
+	// The box is passed on both sides (two edges between the forks); the
+	// loop closes (its first T is recognised when reached the other way).
+	for (const std::string seed : {"1", "2"})
+	{
+		expectPerfect(
+		    explore("obstacle", {"--seed", seed}), "obstacle " + seed);
+		expectPerfect(explore("loop", {"--seed", seed}), "loop " + seed);
+	}
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

@@ -378,9 +378,14 @@ std::vector<double> CGvgExplorer::exitsOf(
 {
 	const double back = wrapToPi(pose.phi + M_PI);
 	std::vector<double> exits;
+	// A branch is an exit when seen in several views, and in a fair share
+	// of them (one odd view must not add an exit).
+	int most = 0;
+	for (const auto& bv : c.branchVotes)
+		most = std::max(most, bv.second);
 	if (!c.deadEnd)
 		for (const auto& [b, n] : c.branchVotes)
-			if (n >= 2)
+			if (n >= 2 && n >= 0.25 * most)
 				exits.push_back(b);
 	// The way we came is an exit even when it was never in view.
 	bool hasBack = false;
@@ -616,13 +621,37 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		}
 		else
 		{
-			m_candidate = seen;
-			m_candidate->seen = 1;
-			m_candidate->seenNear = dist < m_opts.near_distance ? 1 : 0;
-			m_candidate->seenJunction =
-			    dist < m_opts.near_distance && !seen->deadEnd ? 1 : 0;
+			// An established candidate ahead is replaced only by a nearer
+			// sighting seen twice: the robot reaches the nearer one first.
+			const bool established = m_candidate &&
+			                         m_candidate->seenNear >= 2 &&
+			                         toRobot(m_candidate->position).x > 0;
+			const bool farther =
+			    established && dist > toRobot(m_candidate->position).norm();
+			// A reused GVG sees the same thing again: no new evidence.
+			const bool confirmed =
+			    recompute && m_challenger &&
+			    (m_challenger->position - seen->position).norm() <
+			        m_opts.track_distance;
+			if (established && (farther || !confirmed))
+			{
+				if (recompute && !farther)
+					m_challenger = seen;
+			}
+			else
+			{
+				m_candidate = seen;
+				m_candidate->seen = confirmed ? 2 : 1;
+				m_candidate->seenNear = dist < m_opts.near_distance ? 1 : 0;
+				m_candidate->seenJunction =
+				    dist < m_opts.near_distance && !seen->deadEnd ? 1 : 0;
+				m_challenger.reset();
+			}
 		}
-		if (dist < 2.5)
+		// Votes from fresh GVGs only: a reused one repeats its evidence.
+		if (recompute && dist < 2.5 &&
+		    (m_candidate->position - seen->position).norm() <
+		        m_opts.track_distance)
 			voteBranches(*m_candidate, L, pose);
 	}
 	else if (
@@ -661,6 +690,7 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 			m_mode = "follow";
 			arrive(*m_candidate, pose);
 			m_candidate.reset();
+			m_challenger.reset();
 			if (m_done)
 				return;
 		}

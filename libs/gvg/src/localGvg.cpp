@@ -298,22 +298,23 @@ TLocalGvg computeLocalGvg(
 		}
 	}
 	constexpr double kStep = 0.25;  // [m] sampling of edges for the checks
-	// Keeps the parts of the straight piece p0 -> p1 (a Voronoi edge) that
+	// Keeps the parts of the Voronoi edge `cu` (straight or parabolic) that
 	// are seen free with enough clearance; n0/n1 are the accepted nodes of
 	// its vertices (-1 if none). Cut ends become leaves, "open" when the cut
-	// is due to visibility (the GVG goes on out of sight).
-	auto addPiece = [&](const TPoint2D& p0, const TPoint2D& p1, int n0, int n1,
+	// is due to visibility (the GVG goes on out of sight). A parabola keeps
+	// a node per sample so its polyline follows the curve.
+	auto addPiece = [&](const TVoronoiCurve& cu, int n0, int n1,
 	                    const bp::voronoi_edge<double>& e, bool singleRun)
 	{
-		const double L = (p1 - p0).norm();
+		const double L = cu.approxLength();
 		const int steps = std::max(1, static_cast<int>(std::ceil(L / kStep)));
 		int runStart = -1;  // node at the start of the current run
-		TPoint2D lastP = p0;
+		TPoint2D lastP = cu.v0;
 		double lastC = 0;
 		bool prevVisibilityFail = false;
 		for (int i = 0; i <= steps; i++)
 		{
-			const TPoint2D q = p0 + (p1 - p0) * (double(i) / steps);
+			const TPoint2D q = cu.at(double(i) / steps);
 			const double c = std::min(
 			    siteDistance(*e.cell(), q), siteDistance(*e.twin()->cell(), q));
 			// Visibility only matters where the clearance is enough.
@@ -330,6 +331,12 @@ TLocalGvg computeLocalGvg(
 				        ? n0
 				        : g.addNode({q, c, i > 0 && prevVisibilityFail, true});
 			}
+			else if (ok && cu.parabola && i < steps)
+			{
+				const int mid = g.addNode({q, c, false, false});
+				g.addEdge(runStart, mid);
+				runStart = mid;
+			}
 			else if (!ok && runStart >= 0)
 			{
 				const int leaf = g.addNode(
@@ -345,7 +352,8 @@ TLocalGvg computeLocalGvg(
 		}
 		if (runStart >= 0)
 		{
-			const int end = n1 >= 0 ? n1 : g.addNode({p1, lastC, false, true});
+			const int end =
+			    n1 >= 0 ? n1 : g.addNode({cu.v1, lastC, false, true});
 			g.addEdge(runStart, end);
 		}
 	};
@@ -365,9 +373,22 @@ TLocalGvg computeLocalGvg(
 			if (vertexClearance[v0->color()] < o.min_clearance &&
 			    vertexClearance[v1->color()] < o.min_clearance)
 				continue;
+			TVoronoiCurve cu;
+			cu.v0 = toMetres(v0->x(), v0->y());
+			cu.v1 = toMetres(v1->x(), v1->y());
+			if (e.is_curved())
+			{
+				const auto& pc =
+				    e.cell()->contains_point() ? *e.cell() : *e.twin()->cell();
+				const auto& sc =
+				    e.cell()->contains_point() ? *e.twin()->cell() : *e.cell();
+				const auto& s = segs[sc.source_index() - points.size()];
+				cu.setParabola(
+				    toMetres(sitePoint(pc)), toMetres(s.low()),
+				    toMetres(s.high()));
+			}
 			addPiece(
-			    toMetres(v0->x(), v0->y()), toMetres(v1->x(), v1->y()),
-			    vertexNode[v0->color()], vertexNode[v1->color()], e, false);
+			    cu, vertexNode[v0->color()], vertexNode[v1->color()], e, false);
 			continue;
 		}
 		// Infinite edge: only between two point sites (Boost guarantees it).
@@ -384,9 +405,11 @@ TLocalGvg computeLocalGvg(
 		const double L = d.norm();
 		if (L < 1e-9)
 			continue;
-		const TPoint2D pv = toMetres(v->x(), v->y());
+		TVoronoiCurve ray;
+		ray.v0 = toMetres(v->x(), v->y());
+		ray.v1 = ray.v0 + d * (o.max_range / L);
 		addPiece(
-		    pv, pv + d * (o.max_range / L), vertexNode[v->color()], -1, e,
+		    ray, vertexNode[v->color()], -1, e,
 		    true);  // beyond the sites' hull: one run at most
 	}
 
@@ -476,20 +499,16 @@ TLocalGvg computeLocalGvg(
 		groups[find(static_cast<int>(i))].push_back(junctions[i]);
 
 	// Point reached after `dist` metres along a chain (or its end).
-	auto along = [&](int n, int e, double dist, bool& open)
+	auto along = [&](int n, int e, double dist)
 	{
 		int cur = n, ce = e;
 		double acc = 0;
-		open = false;
 		for (size_t guard = 0; guard <= g.edges.size(); guard++)
 		{
 			const int nx = g.other(ce, cur);
 			acc += g.edges[ce].length;
 			if (acc >= dist || g.degree(nx) != 2)
-			{
-				open = g.nodes[nx].open;
 				return g.nodes[nx].p;
-			}
 			int next = -1;
 			for (int e2 : g.adj[nx])
 				if (g.edges[e2].alive && e2 != ce)
@@ -522,8 +541,8 @@ TLocalGvg computeLocalGvg(
 				if (group[end] >= 0 && find(group[end]) == gid &&
 				    len < o.merge_distance)
 					continue;  // internal to the merged meet-point
-				bool open;
-				const TPoint2D q = along(n, e, o.exit_direction_length, open);
+				const bool open = g.nodes[end].open;  // leads out of sight
+				const TPoint2D q = along(n, e, o.exit_direction_length);
 				const double b =
 				    std::atan2(q.y - mp.position.y, q.x - mp.position.x);
 				bool dup = false;
@@ -546,9 +565,12 @@ TLocalGvg computeLocalGvg(
 			for (int e2 : g.adj[n])
 				if (g.edges[e2].alive)
 					e = e2;
-			bool open;
+			double len;
+			int end;
+			chainFrom(static_cast<int>(n), e, len, end);
+			const bool open = g.nodes[end].open;
 			const TPoint2D q =
-			    along(static_cast<int>(n), e, o.exit_direction_length, open);
+			    along(static_cast<int>(n), e, o.exit_direction_length);
 			TLocalMeetPoint de;
 			de.position = g.nodes[n].p;
 			de.clearance = g.nodes[n].clearance;

@@ -128,3 +128,40 @@ TEST(localGvg, noisyTJunctionStillOneMeetPoint)
 	EXPECT_NEAR(g.meetPoints[0].position.x, 5.0, 0.15);
 	EXPECT_NEAR(g.meetPoints[0].position.y, 0.25, 0.1);
 }
+
+// 3 m corridor, 0.8 m box 5 m ahead (x in [4.6, 5.4]): a fork at x = 3.1
+// with two branches through the 1.1 m passages, both open (out of sight).
+TEST(localGvg, boxInCorridorForksIntoTwoPassages)
+{
+	gvg::TLocalGvgOptions o;
+	o.min_clearance = 0.35;
+	const std::vector<TWall> w = {
+	    {{-3, 1.5}, {15, 1.5}},    {{-3, -1.5}, {15, -1.5}},
+	    {{4.6, -0.4}, {4.6, 0.4}}, {{4.6, 0.4}, {5.4, 0.4}},
+	    {{5.4, 0.4}, {5.4, -0.4}}, {{5.4, -0.4}, {4.6, -0.4}}};
+	const auto scan = test::castScan(w, 361, M_PI, true, {}, 0);
+	const auto f = laser::filterScan(scan, {});
+	const auto s = laser::segmentScan(f, {});
+	const auto g = gvg::computeLocalGvg(f, s, o);
+	ASSERT_EQ(g.meetPoints.size(), 1u);
+	EXPECT_NEAR(g.meetPoints[0].position.x, 3.1, 0.15);
+	const auto& mp = g.meetPoints[0];
+	ASSERT_EQ(mp.degree(), 3u);
+	EXPECT_EQ(g.deadEnds.size(), 0u);
+	EXPECT_LT(nearestExit(mp, M_PI), 0.1);
+	// The passage branches start at +-45 deg (bisector of wall and box
+	// front) and bend forward round the box corners; both lead out of sight.
+	int left = 0, right = 0;
+	for (size_t i = 0; i < mp.exitBearings.size(); i++)
+	{
+		const double b = mp.exitBearings[i];
+		if (std::abs(b) > M_PI / 2)
+			continue;
+		EXPECT_GT(std::abs(b), 0.3);
+		EXPECT_LT(std::abs(b), M_PI / 4 + 0.1);
+		EXPECT_TRUE(mp.exitOpen[i]);
+		(b > 0 ? left : right)++;
+	}
+	EXPECT_EQ(left, 1);
+	EXPECT_EQ(right, 1);
+}

@@ -443,57 +443,6 @@ struct TGraph
 	}
 };
 
-// A finite primary Voronoi edge as a curve p(s), s in [0,1].
-struct TCurve
-{
-	TPoint2D v0, v1;
-	bool parabola = false;
-	TPoint2D focusFoot, axis, normal;  // parabola frame
-	double h = 0, x0 = 0, x1 = 0;
-
-	TPoint2D at(double s) const
-	{
-		if (s <= 0)
-			return v0;
-		if (s >= 1)
-			return v1;
-		if (!parabola)
-			return v0 + (v1 - v0) * s;
-		const double x = x0 + (x1 - x0) * s;
-		const double y = (x * x + h * h) / (2 * h);
-		return focusFoot + axis * x + normal * y;
-	}
-	double approxLength() const
-	{
-		if (!parabola)
-			return (v1 - v0).norm();
-		double L = 0;
-		for (int i = 0; i < 16; i++)
-			L += (at((i + 1) / 16.0) - at(i / 16.0)).norm();
-		return L;
-	}
-};
-
-// Parabola with focus P and directrix the line through a, b.
-void makeParabola(
-    TCurve& c, const TPoint2D& P, const TPoint2D& a, const TPoint2D& b)
-{
-	const TPoint2D d = b - a;
-	const double L = d.norm();
-	if (L <= 0)
-		return;
-	c.axis = d * (1.0 / L);
-	c.focusFoot = a + c.axis * dotD(P - a, c.axis);
-	const TPoint2D n = P - c.focusFoot;
-	c.h = n.norm();
-	if (c.h < 1e-9)
-		return;
-	c.normal = n * (1.0 / c.h);
-	c.x0 = dotD(c.v0 - c.focusFoot, c.axis);
-	c.x1 = dotD(c.v1 - c.focusFoot, c.axis);
-	c.parabola = true;
-}
-
 // Union-find.
 struct TDisjointSets
 {
@@ -585,7 +534,7 @@ TTrueGvg computeGroundTruthGvg(const TWorld& world, const TTrueGvgOptions& o)
 		const auto& c2 = *e.twin()->cell();
 		auto clearance = [&](const TPoint2D& q)
 		{ return std::min(siteDistance(c1, q), siteDistance(c2, q)); };
-		TCurve cu;
+		gvg::TVoronoiCurve cu;
 		cu.v0 = {e.vertex0()->x(), e.vertex0()->y()};
 		cu.v1 = {e.vertex1()->x(), e.vertex1()->y()};
 		cu.v0 = cu.v0 * (1.0 / kScale);
@@ -599,8 +548,8 @@ TTrueGvg computeGroundTruthGvg(const TWorld& world, const TTrueGvgOptions& o)
 			const auto& pc = c1.contains_point() ? c1 : c2;
 			const auto& sc = c1.contains_point() ? c2 : c1;
 			const auto& s = segs[sc.source_index()];
-			makeParabola(
-			    cu, sitePoint(pc), toMetres(s.low()), toMetres(s.high()));
+			cu.setParabola(
+			    sitePoint(pc), toMetres(s.low()), toMetres(s.high()));
 		}
 		auto ok = [&](double s)
 		{

@@ -144,6 +144,10 @@ private:
 	double m_travelled = 0;                        //!< since the last node [m]
 	std::vector<mrpt::math::TPoint2D> m_edgePath;  //!< since the last node
 	std::optional<TCandidate> m_candidate;
+	/** A sighting away from an established candidate: it replaces the
+	 * candidate only when seen again (one odd scan must not make the robot
+	 * forget the junction it is entering). */
+	std::optional<TCandidate> m_challenger;
 	std::optional<mrpt::math::TPoint2D> m_lastTarget;  //!< odometry frame
 	TLocalGvg m_gvg;  //!< last computed local GVG, robot frame at m_gvgPose
 	std::optional<mrpt::math::TPose2D> m_gvgPose;

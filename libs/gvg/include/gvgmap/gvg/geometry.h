@@ -24,4 +24,65 @@ inline double distancePointSegment(
 	return std::sqrt(dx * dx + dy * dy);
 }
 
+/** A finite Voronoi edge as a curve p(s), s in [0,1]: the straight piece
+ * v0-v1, or (between a point site and a segment site) a parabola arc.
+ * Boost.Polygon gives only the end points of a curved edge; its chord can
+ * cut through an obstacle (the passage beside a box seen from the front). */
+struct TVoronoiCurve
+{
+	mrpt::math::TPoint2D v0, v1;
+	bool parabola = false;
+	mrpt::math::TPoint2D focusFoot, axis, normal;  // parabola frame
+	double h = 0, x0 = 0, x1 = 0;
+
+	/** Makes it the parabola with focus P and directrix the line a-b. */
+	void setParabola(
+	    const mrpt::math::TPoint2D& P, const mrpt::math::TPoint2D& a,
+	    const mrpt::math::TPoint2D& b)
+	{
+		const mrpt::math::TPoint2D d = b - a;
+		const double L = d.norm();
+		if (L <= 0)
+			return;
+		axis = d * (1.0 / L);
+		focusFoot = a + axis * dot(P - a, axis);
+		const mrpt::math::TPoint2D n = P - focusFoot;
+		h = n.norm();
+		if (h < 1e-9)
+			return;
+		normal = n * (1.0 / h);
+		x0 = dot(v0 - focusFoot, axis);
+		x1 = dot(v1 - focusFoot, axis);
+		parabola = true;
+	}
+	mrpt::math::TPoint2D at(double s) const
+	{
+		if (s <= 0)
+			return v0;
+		if (s >= 1)
+			return v1;
+		if (!parabola)
+			return v0 + (v1 - v0) * s;
+		const double x = x0 + (x1 - x0) * s;
+		const double y = (x * x + h * h) / (2 * h);
+		return focusFoot + axis * x + normal * y;
+	}
+	double approxLength() const
+	{
+		if (!parabola)
+			return (v1 - v0).norm();
+		double L = 0;
+		for (int i = 0; i < 16; i++)
+			L += (at((i + 1) / 16.0) - at(i / 16.0)).norm();
+		return L;
+	}
+
+private:
+	static double dot(
+	    const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b)
+	{
+		return a.x * b.x + a.y * b.y;
+	}
+};
+
 }  // namespace gvgmap::gvg
