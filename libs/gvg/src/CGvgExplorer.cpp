@@ -36,6 +36,7 @@ void TExplorerOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(arrive_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(leave_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(same_node_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(node_position_sigma, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(detect_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(turn_in_place_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(safety_distance, double, c, s);
@@ -64,6 +65,8 @@ void TExplorerOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    leave_distance, "[m] the node just left is ignored nearer than this");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(same_node_distance, "[m] re-visit gate");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    node_position_sigma, "[m] error of a re-visited meet-point position");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    detect_distance, "[m] meet-points tracked nearer");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
@@ -108,6 +111,16 @@ void steerTowards(
 
 namespace
 {
+// Wall directions for the re-visit heading (see refineHeading).
+constexpr double kMinWallLength = 1.0;  // [m] shorter segments ignored
+constexpr double kMinWallWeight = 2.0;  // [m] of matched walls to trust
+const double kWallMatch = mrpt::DEG2RAD(4.0);
+
+double wrapHalfPi(double a)  // direction of a line: modulo pi
+{
+	return a - M_PI * std::round(a / M_PI);
+}
+
 struct TLocalGraph
 {
 	std::vector<TPoint2D> pts;
@@ -396,11 +409,52 @@ std::vector<double> CGvgExplorer::exitsOf(
 	return exits;
 }
 
+double CGvgExplorer::refineHeading(uint32_t node, double delta) const
+{
+	const auto it = m_nodeWalls.find(node);
+	if (it == m_nodeWalls.end())
+		return delta;
+	// Two rounds of matching each wall now to the nearest stored direction
+	// (within kWallMatch of the current guess), length-weighted mean.
+	for (int round = 0; round < 2; round++)
+	{
+		double sum = 0, weight = 0;
+		for (const auto& [a, la] : m_walls)
+		{
+			double best = kWallMatch, bestL = 0;
+			for (const auto& [b, lb] : it->second)
+			{
+				const double d = wrapHalfPi(b - (a + delta));
+				if (std::abs(d) < std::abs(best))
+				{
+					best = d;
+					bestL = lb;
+				}
+			}
+			if (bestL > 0)
+			{
+				const double w = std::min(la, bestL);
+				sum += w * best;
+				weight += w;
+			}
+		}
+		if (weight < kMinWallWeight)
+			return delta;
+		delta += sum / weight;
+	}
+	return delta;
+}
+
 void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 {
 	bool isNew = false;
 	const uint32_t id = addOrMatchNode(c, pose, isNew);
 	auto& node = m_graph.nodes[id];
+	// The node as measured on arrival, in the frame the robot left the
+	// previous node in: with the edge, what the layout optimisation uses.
+	TPose2D observed = node.pose;
+	if (isNew)
+		m_nodeWalls[id] = m_walls;
 	if (!isNew)
 	{
 		// Back on a known node: where the map says it is, and the bearings
@@ -417,12 +471,29 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 				n++;
 			}
 		}
-		const double delta = n >= 2 ? sum / n : 0.0;
+		const double delta = refineHeading(id, n >= 2 ? sum / n : 0.0);
 		const double cd = std::cos(delta), sd = std::sin(delta);
-		const TPose2D fix(
+		const TPose2D fullFix(
 		    node.pose.x - (cd * c.position.x - sd * c.position.y),
 		    node.pose.y - (sd * c.position.x + cd * c.position.y), delta);
+		observed =
+		    (mrpt::poses::CPose2D() - mrpt::poses::CPose2D(fullFix)).asTPose() +
+		    node.pose;
+		// The heading from the walls is good to a fraction of a degree: all
+		// of it. The position of a meet-point seen once more is good to
+		// ~0.2 m only: weighed against the drift since the last fix.
+		const double sOdo = 0.05 + 0.03 * m_sinceFix;
+		const double k = sOdo * sOdo /
+		                 (sOdo * sOdo + m_opts.node_position_sigma *
+		                                    m_opts.node_position_sigma);
+		const TPoint2D target =
+		    c.position + (TPoint2D(node.pose.x, node.pose.y) - c.position) * k;
+		const TPose2D fix(
+		    target.x - (cd * c.position.x - sd * c.position.y),
+		    target.y - (sd * c.position.x + cd * c.position.y), delta);
 		m_correction = fix + m_correction;
+		m_sinceFix = 0;
+		m_gvgPose.reset();  // its pose is in the old frame: recompute
 	}
 	// The exit we came through points back along the arrival heading.
 	const int in = nearestExit(node, pose.phi + M_PI);
@@ -448,8 +519,13 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 				    {std::cos(f.phi) * dx + std::sin(f.phi) * dy,
 				     -std::sin(f.phi) * dx + std::cos(f.phi) * dy});
 			}
-			mrpt::poses::CPose2D rel(node.pose - f);
-			e.relPose.mean = rel;
+			// Odometry-like uncertainty growing with the length driven.
+			e.relPose.mean = mrpt::poses::CPose2D(observed - f);
+			const double sxy = 0.05 + 0.02 * e.length;
+			const double syaw = mrpt::DEG2RAD(0.5 + 0.3 * e.length);
+			e.relPose.cov.setZero();
+			e.relPose.cov(0, 0) = e.relPose.cov(1, 1) = sxy * sxy;
+			e.relPose.cov(2, 2) = syaw * syaw;
 			m_graph.edges.push_back(e);
 			if (m_prevExit >= 0)
 				m_graph.nodes[m_prevNode].exits[m_prevExit].edge = e.id;
@@ -497,6 +573,7 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		const double d =
 		    std::hypot(pose.x - m_path.back().x, pose.y - m_path.back().y);
 		m_travelled += d;
+		m_sinceFix += d;
 	}
 	m_path.push_back(pose);
 	m_edgePath.push_back({pose.x, pose.y});
@@ -517,6 +594,14 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		const auto seg = laser::segmentScan(m_scan, m_opts.segmentation);
 		m_gvg = computeLocalGvg(m_scan, seg, m_opts.localGvg);
 		m_gvgPose = pose;
+		m_walls.clear();
+		for (const auto& sg : seg.segments)
+		{
+			const TPoint2D d = sg.p1 - sg.p0;
+			if (d.norm() >= kMinWallLength)
+				m_walls.emplace_back(
+				    wrapHalfPi(std::atan2(d.y, d.x) + pose.phi), d.norm());
+		}
 	}
 	const laser::TFilteredScan& fs = m_scan;
 	TLocalGvg L = m_gvg;
@@ -610,8 +695,12 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 			c.seen++;
 			if (dist < m_opts.near_distance)
 				c.seenNear++;
-			// Near views are the accurate ones: they set the position.
-			if (dist < m_opts.near_distance || c.seenNear == 0)
+			// Near views are the accurate ones: their mean is the position
+			// (one view's vertex moves by ~0.2 m with what is in sight).
+			if (dist < m_opts.near_distance && c.seenNear > 1)
+				c.position = c.position +
+				             (seen->position - c.position) * (1.0 / c.seenNear);
+			else if (dist < m_opts.near_distance || c.seenNear == 0)
 				c.position = seen->position;
 			c.clearance = seen->clearance;
 			if (dist < m_opts.near_distance && !seen->deadEnd)

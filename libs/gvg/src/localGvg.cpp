@@ -249,7 +249,7 @@ TLocalGvg computeLocalGvg(
 	        }),
 	    points.end());
 	out.numSites = points.size() + segs.size();
-	if (out.numSites < 3)
+	if (out.numSites < 2)  // two walls already have a bisector
 		return out;
 
 	bp::voronoi_diagram<double> vd;

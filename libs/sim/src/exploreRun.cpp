@@ -1,3 +1,4 @@
+#include <gvgmap/gvg/layout.h>
 #include <gvgmap/sim/exploreRun.h>
 #include <gvgmap/sim/freeSpace.h>
 #include <gvgmap/sim/truthEval.h>
@@ -133,6 +134,8 @@ TExploreResult runExploration(
 	session.finish();
 
 	gvg::TGvgGraph graph = explorer.graph();
+	// Loop closures spread the drift over the loops (map.json: mapPose).
+	gvg::optimizeLayout(graph);
 	res.remainingPaths = graph.countUnexploredExits();
 	// The explorer stops when no unexplored exit is reachable; complete
 	// means none is left at all.

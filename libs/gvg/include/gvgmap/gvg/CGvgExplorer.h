@@ -26,6 +26,7 @@
 #include <mrpt/config/CLoadableOptions.h>
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,7 +43,10 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	double lookahead = 0.7;         //!< [m] along the local GVG
 	double arrive_distance = 0.25;  //!< [m] at a meet-point
 	double leave_distance = 1.0;  //!< [m] the node just left is ignored nearer
-	double same_node_distance = 1.2;    //!< [m] re-visit gate (odometry)
+	double same_node_distance = 1.2;  //!< [m] re-visit gate (odometry)
+	/** [m] error of a meet-point position seen on a re-visit: the position
+	 * correction weighs it against the odometry drift since the last one */
+	double node_position_sigma = 0.2;
 	double detect_distance = 4.0;       //!< [m] meet-points tracked nearer
 	double turn_in_place_deg = 50;      //!< larger heading errors: rotate only
 	double safety_distance = 0.35;      //!< [m] slow down nearer to an obstacle
@@ -141,7 +145,8 @@ private:
 	bool m_turning = false;
 	int m_prevNode = -1, m_prevExit = -1;
 	mrpt::math::TPoint2D m_lastNodePos;
-	double m_travelled = 0;                        //!< since the last node [m]
+	double m_travelled = 0;  //!< since the last node [m]
+	double m_sinceFix = 0;   //!< [m] driven since the last re-localisation
 	std::vector<mrpt::math::TPoint2D> m_edgePath;  //!< since the last node
 	std::optional<TCandidate> m_candidate;
 	/** A sighting away from an established candidate: it replaces the
@@ -154,6 +159,15 @@ private:
 	laser::TFilteredScan m_scan;  //!< the scan of m_gvg
 	std::vector<mrpt::math::TPose2D> m_path;
 	double m_time = 0;
+	/** Long wall directions of the last local GVG's scan (odometry frame,
+	 * modulo pi) with their lengths, and those seen at each node's creation:
+	 * on a re-visit they give the heading correction to a fraction of a
+	 * degree, where the exit bearings give a few degrees. */
+	using TWallDirections = std::vector<std::pair<double, double>>;
+	TWallDirections m_walls;
+	std::map<uint32_t, TWallDirections> m_nodeWalls;
+	/** Refines a heading correction (stored = current + delta) with walls. */
+	double refineHeading(uint32_t node, double delta) const;
 	/** Composed before the odometry: re-localisation on known meet-points
 	 * (back at a node of the graph, the robot knows where it is, and the
 	 * node's exits give its heading). */
