@@ -306,15 +306,23 @@ TLocalGvg computeLocalGvg(
 	auto addPiece = [&](const TVoronoiCurve& cu, int n0, int n1,
 	                    const bp::voronoi_edge<double>& e, bool singleRun)
 	{
-		const double L = cu.approxLength();
+		// Only the part within sight range can be seen free.
+		double s0, s1;
+		if (!cu.clipToDisc(sensor, o.max_range + kStep, s0, s1))
+			return;
+		if (n0 >= 0)
+			s0 = 0;
+		if (n1 >= 0)
+			s1 = 1;
+		const double L = cu.approxLength(s0, s1);
 		const int steps = std::max(1, static_cast<int>(std::ceil(L / kStep)));
 		int runStart = -1;  // node at the start of the current run
-		TPoint2D lastP = cu.v0;
+		TPoint2D lastP = cu.at(s0);
 		double lastC = 0;
 		bool prevVisibilityFail = false;
 		for (int i = 0; i <= steps; i++)
 		{
-			const TPoint2D q = cu.at(double(i) / steps);
+			const TPoint2D q = cu.at(s0 + (s1 - s0) * double(i) / steps);
 			const double c = std::min(
 			    siteDistance(*e.cell(), q), siteDistance(*e.twin()->cell(), q));
 			// Visibility only matters where the clearance is enough.
@@ -353,7 +361,7 @@ TLocalGvg computeLocalGvg(
 		if (runStart >= 0)
 		{
 			const int end =
-			    n1 >= 0 ? n1 : g.addNode({cu.v1, lastC, false, true});
+			    n1 >= 0 ? n1 : g.addNode({cu.at(s1), lastC, false, true});
 			g.addEdge(runStart, end);
 		}
 	};

@@ -67,14 +67,59 @@ struct TVoronoiCurve
 		const double y = (x * x + h * h) / (2 * h);
 		return focusFoot + axis * x + normal * y;
 	}
-	double approxLength() const
+	/** Length of the arc between parameters s0 and s1 (16 chords). */
+	double approxLength(double s0 = 0, double s1 = 1) const
 	{
 		if (!parabola)
-			return (v1 - v0).norm();
+			return (v1 - v0).norm() * (s1 - s0);
 		double L = 0;
 		for (int i = 0; i < 16; i++)
-			L += (at((i + 1) / 16.0) - at(i / 16.0)).norm();
+			L += (at(s0 + (s1 - s0) * (i + 1) / 16.0) -
+			      at(s0 + (s1 - s0) * i / 16.0))
+			         .norm();
 		return L;
+	}
+
+	/** The parameter interval [s0, s1] outside of which the curve is
+	 * farther than `radius` from `centre` (conservative for a parabola).
+	 * False when the whole curve is. Voronoi vertices of nearly parallel
+	 * walls lie kilometres away: sampling such an edge whole is wasted. */
+	bool clipToDisc(
+	    const mrpt::math::TPoint2D& centre, double radius, double& s0,
+	    double& s1) const
+	{
+		s0 = 0;
+		s1 = 1;
+		if (parabola)
+		{
+			// |p - focusFoot| >= max(|x|, y) with y = (x^2 + h^2) / 2h:
+			// out when either exceeds radius + D.
+			const double far = radius + (focusFoot - centre).norm();
+			if (2 * h * far - h * h < 0)
+				return false;
+			const double lim = std::min(far, std::sqrt(2 * h * far - h * h));
+			const double dx = x1 - x0;
+			if (std::abs(dx) < 1e-12)
+				return std::abs(x0) <= lim;
+			double a = (-lim - x0) / dx, b = (lim - x0) / dx;
+			if (a > b)
+				std::swap(a, b);
+			s0 = std::max(0.0, a);
+			s1 = std::min(1.0, b);
+			return s0 <= s1;
+		}
+		const mrpt::math::TPoint2D d = v1 - v0, f = v0 - centre;
+		const double A = dot(d, d), B = 2 * dot(f, d),
+		             C = dot(f, f) - radius * radius;
+		if (A < 1e-18)
+			return C <= 0;
+		const double disc = B * B - 4 * A * C;
+		if (disc < 0)
+			return false;
+		const double r = std::sqrt(disc);
+		s0 = std::max(0.0, (-B - r) / (2 * A));
+		s1 = std::min(1.0, (-B + r) / (2 * A));
+		return s0 <= s1;
 	}
 
 private:
