@@ -115,6 +115,8 @@ namespace
 constexpr double kMinWallLength = 1.0;  // [m] shorter segments ignored
 constexpr double kMinWallWeight = 2.0;  // [m] of matched walls to trust
 const double kWallMatch = mrpt::DEG2RAD(4.0);
+const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
+const double kWallCoarse = mrpt::DEG2RAD(1.0);   // and its step
 
 double wrapHalfPi(double a)  // direction of a line: modulo pi
 {
@@ -414,8 +416,32 @@ double CGvgExplorer::refineHeading(uint32_t node, double delta) const
 	const auto it = m_nodeWalls.find(node);
 	if (it == m_nodeWalls.end())
 		return delta;
-	// Two rounds of matching each wall now to the nearest stored direction
-	// (within kWallMatch of the current guess), length-weighted mean.
+	// Coarse: the rotation within +-kWallSearch of the guess that lines up
+	// the most wall length (spinning in place in a hall can cost 10 deg).
+	auto alignedLength = [&](double d)
+	{
+		double total = 0;
+		for (const auto& [a, la] : m_walls)
+			for (const auto& [b, lb] : it->second)
+				if (std::abs(wrapHalfPi(b - (a + d))) < kWallCoarse)
+					total += std::min(la, lb);
+		return total;
+	};
+	double bestDelta = delta, bestLength = alignedLength(delta);
+	for (double d = -kWallSearch; d <= kWallSearch; d += kWallCoarse)
+	{
+		const double l = alignedLength(delta + d);
+		if (l > bestLength + 1e-9)
+		{
+			bestLength = l;
+			bestDelta = delta + d;
+		}
+	}
+	if (bestLength < kMinWallWeight)
+		return delta;
+	delta = bestDelta;
+	// Fine: two rounds of matching each wall now to the nearest stored
+	// direction (within kWallMatch), length-weighted mean.
 	for (int round = 0; round < 2; round++)
 	{
 		double sum = 0, weight = 0;
@@ -453,6 +479,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	// The node as measured on arrival, in the frame the robot left the
 	// previous node in: with the edge, what the layout optimisation uses.
 	TPose2D observed = node.pose;
+	double frameDelta = 0;  // current odometry frame -> node's stored frame
 	if (isNew)
 		m_nodeWalls[id] = m_walls;
 	if (!isNew)
@@ -472,6 +499,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 			}
 		}
 		const double delta = refineHeading(id, n >= 2 ? sum / n : 0.0);
+		frameDelta = delta;
 		const double cd = std::cos(delta), sd = std::sin(delta);
 		const TPose2D fullFix(
 		    node.pose.x - (cd * c.position.x - sd * c.position.y),
@@ -495,8 +523,17 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		m_sinceFix = 0;
 		m_gvgPose.reset();  // its pose is in the old frame: recompute
 	}
-	// The exit we came through points back along the arrival heading.
-	const int in = nearestExit(node, pose.phi + M_PI);
+	// The exit we came through points to where the path crossed the exit
+	// circle (the arrival heading misleads after a curved approach in an
+	// open space); in the node's stored frame.
+	double back = pose.phi + M_PI;
+	for (auto it = m_edgePath.rbegin(); it != m_edgePath.rend(); ++it)
+		if ((*it - c.position).norm() >= m_opts.exit_circle_radius)
+		{
+			back = std::atan2(it->y - c.position.y, it->x - c.position.x);
+			break;
+		}
+	const int in = nearestExit(node, back + frameDelta);
 	if (m_prevNode >= 0 && in >= 0)
 	{
 		// A new edge unless we came back along a known one.
