@@ -115,6 +115,7 @@ namespace
 constexpr double kMinWallLength = 1.0;  // [m] shorter segments ignored
 constexpr double kMinWallWeight = 2.0;  // [m] of matched walls to trust
 const double kWallMatch = mrpt::DEG2RAD(4.0);
+constexpr size_t kAccessMemory = 3000;  // obstacle points kept while accessing
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
 const double kWallCoarse = mrpt::DEG2RAD(1.0);   // and its step
 
@@ -671,16 +672,8 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		return TPoint2D(c * dx + s * dy, -s * dx + c * dy);
 	};
 	double nearestObstacle = std::numeric_limits<double>::infinity();
-	TPoint2D nearestPoint;
 	for (const auto& p : fs.points)
-	{
-		const TPoint2D q(p.x, p.y);
-		if (q.norm() < nearestObstacle)
-		{
-			nearestObstacle = q.norm();
-			nearestPoint = q;
-		}
-	}
+		nearestObstacle = std::min(nearestObstacle, TPoint2D(p.x, p.y).norm());
 	if (!m_headingSet)
 	{
 		m_heading = pose.phi;
@@ -845,10 +838,31 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 			m_mode = "follow";
 		else
 		{
-			// Gradient ascent on the distance to the nearest obstacle.
-			if (!std::isfinite(nearestObstacle))
+			// Gradient ascent on the distance to the nearest obstacle, over
+			// the scans seen since the start: with a 180 deg laser the
+			// nearest obstacle is soon behind, and a scan alone would make
+			// the robot turn back and forth forever.
+			for (size_t i = 0; i < fs.points.size(); i += 4)
+				m_accessMemory.push_back(
+				    toWorld({fs.points[i].x, fs.points[i].y}));
+			if (m_accessMemory.size() > kAccessMemory)
+				m_accessMemory.erase(
+				    m_accessMemory.begin(),
+				    m_accessMemory.end() - kAccessMemory);
+			double nearest = std::numeric_limits<double>::infinity();
+			TPoint2D away;
+			for (const auto& pw : m_accessMemory)
+			{
+				const TPoint2D q = toRobot(pw);
+				if (q.norm() < nearest)
+				{
+					nearest = q.norm();
+					away = q * (-1.0 / std::max(nearest, 1e-6));
+				}
+			}
+			if (!std::isfinite(nearest))
 				return;
-			steerTowards(nearestPoint * (-1.0 / nearestObstacle), m_opts, v, w);
+			steerTowards(away, m_opts, v, w);
 			return;
 		}
 	}

@@ -158,6 +158,8 @@ private:
 	std::optional<mrpt::math::TPose2D> m_gvgPose;
 	laser::TFilteredScan m_scan;  //!< the scan of m_gvg
 	std::vector<mrpt::math::TPose2D> m_path;
+	/** Obstacle points (odometry frame) seen while accessing the GVG. */
+	std::vector<mrpt::math::TPoint2D> m_accessMemory;
 	double m_time = 0;
 	/** Long wall directions of the last local GVG's scan (odometry frame,
 	 * modulo pi) with their lengths, and those seen at each node's creation:
