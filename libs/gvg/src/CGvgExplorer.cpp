@@ -116,6 +116,8 @@ constexpr double kMinWallLength = 1.0;  // [m] shorter segments ignored
 constexpr double kMinWallWeight = 2.0;  // [m] of matched walls to trust
 const double kWallMatch = mrpt::DEG2RAD(4.0);
 constexpr size_t kAccessMemory = 3000;  // obstacle points kept while accessing
+constexpr double kRidgeTolerance = 0.25;    // [m] equidistance to two obstacles
+constexpr double kOpenSpaceDistance = 1.5;  // [m] nearest obstacle farther
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
 const double kWallCoarse = mrpt::DEG2RAD(1.0);   // and its step
 
@@ -705,7 +707,9 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		seen = cand;
 		seenDist = d;
 	};
-	if (!justLeft)
+	// Off the GVG (accessing it) the local junctions of partial views are
+	// not ones the robot is driving through.
+	if (!justLeft && m_mode != "access")
 	{
 		for (const auto& m : L.meetPoints)
 			consider(m, false);
@@ -834,35 +838,53 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 	    L, wrapToPi(m_heading - pose.phi), m_opts.lookahead, stops, &offset);
 	if (m_mode == "access")
 	{
-		if (target && offset < 0.3)
+		// Gradient ascent on the distance to the nearest obstacle, over the
+		// scans seen since the start: with a 180 deg laser the nearest
+		// obstacle is soon behind, and a scan alone would make the robot
+		// turn back and forth forever.
+		for (size_t i = 0; i < fs.points.size(); i += 4)
+			m_accessMemory.push_back(toWorld({fs.points[i].x, fs.points[i].y}));
+		if (m_accessMemory.size() > kAccessMemory)
+			m_accessMemory.erase(
+			    m_accessMemory.begin(), m_accessMemory.end() - kAccessMemory);
+		double d1 = std::numeric_limits<double>::infinity();
+		TPoint2D u1;
+		for (const auto& pw : m_accessMemory)
+		{
+			const TPoint2D q = toRobot(pw);
+			if (q.norm() < d1)
+			{
+				d1 = q.norm();
+				u1 = q * (1.0 / std::max(d1, 1e-6));
+			}
+		}
+		// A 180 deg laser sees all around after half a turn: in an open
+		// space (nothing near), look first.
+		if (m_accessLastPhi)
+			m_accessTurned += std::abs(wrapToPi(pose.phi - *m_accessLastPhi));
+		m_accessLastPhi = pose.phi;
+		if (m_accessTurned < M_PI && d1 > kOpenSpaceDistance)
+		{
+			w = m_opts.max_w;
+			return;
+		}
+		if (!std::isfinite(d1))
+			return;
+		// On the GVG when a second obstacle, in another direction (> 60 deg
+		// away: the same wall there is at least 2 x d1), is about as near.
+		double d2 = std::numeric_limits<double>::infinity();
+		for (const auto& pw : m_accessMemory)
+		{
+			const TPoint2D q = toRobot(pw);
+			const double r = q.norm();
+			if (r < d2 && q.x * u1.x + q.y * u1.y < 0.5 * r)
+				d2 = r;
+		}
+		if (target && d2 - d1 < kRidgeTolerance)
 			m_mode = "follow";
 		else
 		{
-			// Gradient ascent on the distance to the nearest obstacle, over
-			// the scans seen since the start: with a 180 deg laser the
-			// nearest obstacle is soon behind, and a scan alone would make
-			// the robot turn back and forth forever.
-			for (size_t i = 0; i < fs.points.size(); i += 4)
-				m_accessMemory.push_back(
-				    toWorld({fs.points[i].x, fs.points[i].y}));
-			if (m_accessMemory.size() > kAccessMemory)
-				m_accessMemory.erase(
-				    m_accessMemory.begin(),
-				    m_accessMemory.end() - kAccessMemory);
-			double nearest = std::numeric_limits<double>::infinity();
-			TPoint2D away;
-			for (const auto& pw : m_accessMemory)
-			{
-				const TPoint2D q = toRobot(pw);
-				if (q.norm() < nearest)
-				{
-					nearest = q.norm();
-					away = q * (-1.0 / std::max(nearest, 1e-6));
-				}
-			}
-			if (!std::isfinite(nearest))
-				return;
-			steerTowards(away, m_opts, v, w);
+			steerTowards(u1 * -1.0, m_opts, v, w);
 			return;
 		}
 	}

@@ -160,6 +160,8 @@ private:
 	std::vector<mrpt::math::TPose2D> m_path;
 	/** Obstacle points (odometry frame) seen while accessing the GVG. */
 	std::vector<mrpt::math::TPoint2D> m_accessMemory;
+	double m_accessTurned = 0;  //!< [rad] turned while looking around
+	std::optional<double> m_accessLastPhi;
 	double m_time = 0;
 	/** Long wall directions of the last local GVG's scan (odometry frame,
 	 * modulo pi) with their lengths, and those seen at each node's creation:
