@@ -576,6 +576,10 @@ TLocalGvg computeLocalGvg(
 			double len;
 			int end;
 			chainFrom(static_cast<int>(n), e, len, end);
+			// A short fragment on its own (a run of one or two samples
+			// between cuts) is no corridor end.
+			if (g.degree(end) == 1 && len < o.spur_length)
+				continue;
 			const bool open = g.nodes[end].open;
 			const TPoint2D q =
 			    along(static_cast<int>(n), e, o.exit_direction_length);
