@@ -3,6 +3,7 @@
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/core/exceptions.h>
 #include <mrpt/math/wrap2pi.h>
+#include <mrpt/poses/CPose2D.h>
 
 #include <algorithm>
 #include <cmath>
@@ -40,6 +41,7 @@ void TExplorerOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(detect_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(turn_in_place_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(safety_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(robot_radius, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(open_space_clearance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(min_observations, int, c, s);
 	MRPT_LOAD_CONFIG_VAR(track_distance, double, c, s);
@@ -73,6 +75,8 @@ void TExplorerOptions::saveToConfigFile(
 	    turn_in_place_deg, "[deg] rotate in place above");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    safety_distance, "[m] slow down nearer to obstacles");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    robot_radius, "[m] footprint: no speed into what is nearer ahead");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    open_space_clearance, "[m] nodes with this clearance are open_space");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
@@ -603,7 +607,59 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	leaveThrough(id, out);
 }
 
+double CGvgExplorer::safeSpeed(
+    const mrpt::obs::CObservation2DRangeScan& scan) const
+{
+	const auto sp = mrpt::poses::CPose2D(scan.sensorPose);
+	const double R = m_opts.robot_radius;
+	double freeAhead = std::numeric_limits<double>::infinity();
+	const size_t n = scan.getScanSize();
+	const double step = n > 1 ? scan.aperture / (n - 1) : 0;
+	for (size_t i = 0; i < n; i++)
+	{
+		if (!scan.getScanRangeValidity(i))
+			continue;
+		const double r = scan.getScanRange(i);
+		const double a =
+		    (scan.rightToLeft ? 1 : -1) * (-0.5 * scan.aperture + i * step);
+		double x, y;
+		sp.composePoint(r * std::cos(a), r * std::sin(a), x, y);
+		// In the band swept by the footprint: how far before touching.
+		if (x > 0 && std::abs(y) < R)
+			freeAhead = std::min(freeAhead, x - std::sqrt(R * R - y * y));
+	}
+	return std::max(0.0, freeAhead - 0.05);
+}
+
 void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
+{
+	control(in, v, w);
+	// A safety layer under every decision: never drive into what is ahead.
+	if (!in.scan || v <= 0)
+		return;
+	const double safe = safeSpeed(*in.scan);
+	const double dt = m_lastStepTime ? in.time - *m_lastStepTime : 0;
+	m_lastStepTime = in.time;
+	if (safe >= 0.02 || v < 0.02)
+	{
+		m_blockedTime = 0;
+		v = std::min(v, safe);
+		return;
+	}
+	// Blocked for a second (the target lies in a corner, or the robot
+	// faces a wall on a dead end): turn round in place, then go on.
+	m_blockedTime += dt;
+	v = 0;
+	if (m_blockedTime > 1.0)
+	{
+		m_heading = wrapToPi(m_path.back().phi + M_PI);
+		m_headingSet = true;
+		m_turning = true;
+		m_blockedTime = 0;
+	}
+}
+
+void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 {
 	v = w = 0;
 	m_time = in.time;

@@ -576,9 +576,11 @@ TLocalGvg computeLocalGvg(
 			double len;
 			int end;
 			chainFrom(static_cast<int>(n), e, len, end);
-			// A short fragment on its own (a run of one or two samples
-			// between cuts) is no corridor end.
-			if (g.degree(end) == 1 && len < o.spur_length)
+			// A short fragment on its own whose end was made by a cut (a run
+			// of one or two samples between cuts) is no corridor end; a
+			// Voronoi vertex is, even with the rest of the corridor out of
+			// view (the robot on a dead end, facing its wall).
+			if (g.nodes[n].leaf && g.degree(end) == 1 && len < o.spur_length)
 				continue;
 			const bool open = g.nodes[end].open;
 			const TPoint2D q =

@@ -47,9 +47,12 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	/** [m] error of a meet-point position seen on a re-visit: the position
 	 * correction weighs it against the odometry drift since the last one */
 	double node_position_sigma = 0.2;
-	double detect_distance = 4.0;       //!< [m] meet-points tracked nearer
-	double turn_in_place_deg = 50;      //!< larger heading errors: rotate only
-	double safety_distance = 0.35;      //!< [m] slow down nearer to an obstacle
+	double detect_distance = 4.0;   //!< [m] meet-points tracked nearer
+	double turn_in_place_deg = 50;  //!< larger heading errors: rotate only
+	double safety_distance = 0.35;  //!< [m] slow down nearer to an obstacle
+	/** [m] footprint radius: no forward speed with an obstacle closer than
+	 * this (plus 5 cm) in the swept path ahead (0.25) */
+	double robot_radius = 0.25;
 	double open_space_clearance = 2.0;  //!< [m] nodes typed open_space
 	/** Scans that must see a meet-point (within track_distance of the same
 	 * place) before the robot stops on it (3) */
@@ -98,6 +101,10 @@ public:
 
 	/** One control step; returns the velocity command. */
 	void step(const TRobotScan& in, double& v, double& w);
+	/** The forward speed allowed by the scan: the free length of the path
+	 * swept by the footprint straight ahead, minus a 5 cm margin, per
+	 * second (whatever the decision layer asked for). */
+	double safeSpeed(const mrpt::obs::CObservation2DRangeScan& scan) const;
 
 	bool done() const { return m_done; }
 	const TGvgGraph& graph() const { return m_graph; }
@@ -129,6 +136,7 @@ private:
 	std::vector<double> exitsOf(
 	    const TCandidate& c, const mrpt::math::TPose2D& pose) const;
 	void arrive(const TCandidate& c, const mrpt::math::TPose2D& pose);
+	void control(const TRobotScan& in, double& v, double& w);
 	uint32_t addOrMatchNode(
 	    const TCandidate& c, const mrpt::math::TPose2D& pose, bool& isNew);
 	void leaveThrough(uint32_t node, int exit);
@@ -158,6 +166,8 @@ private:
 	std::optional<mrpt::math::TPose2D> m_gvgPose;
 	laser::TFilteredScan m_scan;  //!< the scan of m_gvg
 	std::vector<mrpt::math::TPose2D> m_path;
+	double m_blockedTime = 0;  //!< [s] forward motion refused by safeSpeed
+	std::optional<double> m_lastStepTime;
 	/** Obstacle points (odometry frame) seen while accessing the GVG. */
 	std::vector<mrpt::math::TPoint2D> m_accessMemory;
 	double m_accessTurned = 0;  //!< [rad] turned while looking around
