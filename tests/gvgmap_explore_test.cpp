@@ -18,6 +18,8 @@ std::string exploreApp()
 }
 std::string world(const std::string& name)
 {
+	if (name.find('/') != std::string::npos)
+		return name;  // a path (the real maps in ../shared)
 	return std::string(GVGMAP_SOURCE_DIR) + "/share/gvgmap/worlds/" + name +
 	       ".yaml";
 }
@@ -26,7 +28,7 @@ nlohmann::json explore(
     int expectCode = 0)
 {
 	// One folder per run: ctest -j runs these tests in parallel.
-	std::string tag = name;
+	std::string tag = fs::path(name).stem().string();
 	for (const auto& a : extra)
 		for (char ch : a)
 			tag += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
@@ -90,6 +92,26 @@ TEST(gvgmap_explore, nineLookAlikeCrossings)
 	expectPerfect(
 	    explore("grid3x3", {"--seed", "2", "--max-time", "900"}),
 	    "grid3x3 seed 2");
+}
+
+TEST(gvgmap_explore, realBuildingMapFreiburg079)
+{
+	// Not the target yet (complete, 95 % coverage): floors below
+	// what it does today, so that regressions show (see README, Results).
+	const std::string map =
+	    std::string(GVGMAP_SHARED_DIR) + "/datasets/maps/Freiburg79_scan.png";
+	if (!fs::exists(map))
+		GTEST_SKIP() << map
+		             << " absent (../shared/datasets not beside the "
+		                "repository)";
+	const auto r =
+	    explore(map, {"--resolution", "0.05", "--max-time", "600"}, 2);
+	EXPECT_EQ(r["collisions"].get<int>(), 0);
+	EXPECT_GE(r["nodes"].get<int>(), 9);
+	EXPECT_GT(r["coverage"].get<double>(), 0.6);
+	const auto& j = r["eval"]["junctions"];
+	EXPECT_GE(j["precision"].get<double>(), 0.9);
+	EXPECT_GE(j["recall"].get<double>(), 0.4);
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

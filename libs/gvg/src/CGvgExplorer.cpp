@@ -608,11 +608,11 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 }
 
 double CGvgExplorer::safeSpeed(
-    const mrpt::obs::CObservation2DRangeScan& scan) const
+    const mrpt::obs::CObservation2DRangeScan& scan, double v, double w) const
 {
 	const auto sp = mrpt::poses::CPose2D(scan.sensorPose);
-	const double R = m_opts.robot_radius;
-	double freeAhead = std::numeric_limits<double>::infinity();
+	const double R = m_opts.robot_radius + 0.03;
+	std::vector<TPoint2D> pts;
 	const size_t n = scan.getScanSize();
 	const double step = n > 1 ? scan.aperture / (n - 1) : 0;
 	for (size_t i = 0; i < n; i++)
@@ -620,15 +620,31 @@ double CGvgExplorer::safeSpeed(
 		if (!scan.getScanRangeValidity(i))
 			continue;
 		const double r = scan.getScanRange(i);
+		if (r > 1.5)
+			continue;
 		const double a =
 		    (scan.rightToLeft ? 1 : -1) * (-0.5 * scan.aperture + i * step);
-		double x, y;
-		sp.composePoint(r * std::cos(a), r * std::sin(a), x, y);
-		// In the band swept by the footprint: how far before touching.
-		if (x > 0 && std::abs(y) < R)
-			freeAhead = std::min(freeAhead, x - std::sqrt(R * R - y * y));
+		TPoint2D p;
+		sp.composePoint(r * std::cos(a), r * std::sin(a), p.x, p.y);
+		pts.push_back(p);
 	}
-	return std::max(0.0, freeAhead - 0.05);
+	// Along the arc the command describes, the first footprint position
+	// that comes nearer than R to an obstacle it is approaching.
+	const double k = v > 1e-3 ? w / v : 0;
+	for (double len = 0.02; len <= 1.0; len += 0.02)
+	{
+		const TPoint2D c =
+		    std::abs(k) < 1e-6
+		        ? TPoint2D(len, 0)
+		        : TPoint2D(std::sin(k * len) / k, (1 - std::cos(k * len)) / k);
+		for (const auto& p : pts)
+		{
+			const double d = (p - c).norm();
+			if (d < R && d < p.norm() - 1e-3)
+				return std::max(0.0, len - 0.05);
+		}
+	}
+	return 1.0;
 }
 
 void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
@@ -637,7 +653,7 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 	// A safety layer under every decision: never drive into what is ahead.
 	if (!in.scan || v <= 0)
 		return;
-	const double safe = safeSpeed(*in.scan);
+	const double safe = safeSpeed(*in.scan, v, w);
 	const double dt = m_lastStepTime ? in.time - *m_lastStepTime : 0;
 	m_lastStepTime = in.time;
 	if (safe >= 0.02 || v < 0.02)

@@ -101,10 +101,12 @@ public:
 
 	/** One control step; returns the velocity command. */
 	void step(const TRobotScan& in, double& v, double& w);
-	/** The forward speed allowed by the scan: the free length of the path
-	 * swept by the footprint straight ahead, minus a 5 cm margin, per
-	 * second (whatever the decision layer asked for). */
-	double safeSpeed(const mrpt::obs::CObservation2DRangeScan& scan) const;
+	/** The forward speed allowed by the scan for the command (v, w): the
+	 * free length of the arc it describes before the footprint (plus 3 cm)
+	 * comes nearer to an obstacle, minus 5 cm, per second (at most 1). */
+	double safeSpeed(
+	    const mrpt::obs::CObservation2DRangeScan& scan, double v,
+	    double w) const;
 
 	bool done() const { return m_done; }
 	const TGvgGraph& graph() const { return m_graph; }
