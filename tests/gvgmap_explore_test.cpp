@@ -96,16 +96,17 @@ TEST(gvgmap_explore, nineLookAlikeCrossings)
 
 TEST(gvgmap_explore, realBuildingMapFreiburg079)
 {
-	// Not the target yet (complete, 95 % coverage): floors below
-	// what it does today, so that regressions show (see README, Results).
+	// Not the target yet (95 % coverage, junction recall 0.95):
+	// floors below what it does today, so that regressions show (see
+	// README, Results). Complete here means no exit left in its graph.
 	const std::string map =
 	    std::string(GVGMAP_SHARED_DIR) + "/datasets/maps/Freiburg79_scan.png";
 	if (!fs::exists(map))
 		GTEST_SKIP() << map
 		             << " absent (../shared/datasets not beside the "
 		                "repository)";
-	const auto r =
-	    explore(map, {"--resolution", "0.05", "--max-time", "600"}, 2);
+	const auto r = explore(map, {"--resolution", "0.05", "--max-time", "900"});
+	EXPECT_TRUE(r["complete"].get<bool>());
 	EXPECT_EQ(r["collisions"].get<int>(), 0);
 	EXPECT_GE(r["nodes"].get<int>(), 9);
 	EXPECT_GT(r["coverage"].get<double>(), 0.6);

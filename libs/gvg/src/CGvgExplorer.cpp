@@ -549,16 +549,64 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		                       node.exits[in].edge;
 		if (!known)
 		{
+			// Left through an exit that already had an edge: the robot drove
+			// that edge to its far node without recognising it (a missed
+			// arrival) and went on; the new edge starts there.
+			int fromNode = m_prevNode, fromExit = m_prevExit;
+			size_t pathStart = 0;
+			double skipped = 0;
+			const int old =
+			    m_prevExit >= 0
+			        ? m_graph.nodes[m_prevNode].exits[m_prevExit].edge
+			        : -1;
+			if (old >= 0)
+			{
+				const auto& oe = m_graph.edges[old];
+				const int far = static_cast<int>(
+				    oe.from == static_cast<uint32_t>(m_prevNode) ? oe.to
+				                                                 : oe.from);
+				const TPoint2D fp(
+				    m_graph.nodes[far].pose.x, m_graph.nodes[far].pose.y);
+				size_t best = 0;
+				double bd = std::numeric_limits<double>::infinity();
+				for (size_t k = 0; k < m_edgePath.size(); k++)
+					if ((m_edgePath[k] - fp).norm() < bd)
+					{
+						bd = (m_edgePath[k] - fp).norm();
+						best = k;
+					}
+				size_t out = best;
+				while (out < m_edgePath.size() &&
+				       (m_edgePath[out] - fp).norm() <
+				           m_opts.exit_circle_radius)
+					out++;
+				if (far != static_cast<int>(id) && far != m_prevNode &&
+				    bd < m_opts.same_node_distance && out < m_edgePath.size())
+				{
+					const TPoint2D d = m_edgePath[out] - fp;
+					fromNode = far;
+					fromExit =
+					    nearestExit(m_graph.nodes[far], std::atan2(d.y, d.x));
+					pathStart = best;
+					for (size_t k = 1; k <= best; k++)
+						skipped += (m_edgePath[k] - m_edgePath[k - 1]).norm();
+					if (logger)
+						logger(
+						    "passed node " + std::to_string(far) +
+						    " unseen: edge from there");
+				}
+			}
 			TGvgEdge e;
 			e.id = static_cast<uint32_t>(m_graph.edges.size());
-			e.from = static_cast<uint32_t>(m_prevNode);
+			e.from = static_cast<uint32_t>(fromNode);
 			e.to = id;
-			e.length = m_travelled;
-			const auto& f = m_graph.nodes[m_prevNode].pose;
-			for (const auto& p : m_edgePath)
+			e.length = std::max(0.0, m_travelled - skipped);
+			const auto& f = m_graph.nodes[fromNode].pose;
+			for (size_t k = pathStart; k < m_edgePath.size(); k++)
 			{
 				// polyline in the from-node frame
-				const double dx = p.x - f.x, dy = p.y - f.y;
+				const double dx = m_edgePath[k].x - f.x,
+				             dy = m_edgePath[k].y - f.y;
 				e.polyline.push_back(
 				    {std::cos(f.phi) * dx + std::sin(f.phi) * dy,
 				     -std::sin(f.phi) * dx + std::cos(f.phi) * dy});
@@ -571,8 +619,11 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 			e.relPose.cov(0, 0) = e.relPose.cov(1, 1) = sxy * sxy;
 			e.relPose.cov(2, 2) = syaw * syaw;
 			m_graph.edges.push_back(e);
-			if (m_prevExit >= 0)
-				m_graph.nodes[m_prevNode].exits[m_prevExit].edge = e.id;
+			if (fromExit >= 0)
+			{
+				m_graph.nodes[fromNode].exits[fromExit].edge = e.id;
+				m_graph.nodes[fromNode].exits[fromExit].explored = true;
+			}
 			node.exits[in].edge = e.id;
 		}
 		node.exits[in].explored = true;
