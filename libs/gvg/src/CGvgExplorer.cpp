@@ -541,6 +541,35 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 			break;
 		}
 	const int in = nearestExit(node, back + frameDelta);
+	if (m_prevNode >= 0 && m_prevExit >= 0)
+	{
+		// The exit actually driven out of: where the path left the
+		// previous node's exit circle (a blocked robot may have turned to
+		// another branch). The chosen one, if not driven, stays to explore.
+		auto& prev = m_graph.nodes[m_prevNode];
+		const TPoint2D pp(prev.pose.x, prev.pose.y);
+		for (const auto& p : m_edgePath)
+			if ((p - pp).norm() >= m_opts.exit_circle_radius)
+			{
+				const int actual =
+				    nearestExit(prev, std::atan2(p.y - pp.y, p.x - pp.x));
+				if (actual >= 0 && actual != m_prevExit &&
+				    std::abs(wrapToPi(
+				        prev.exits[actual].bearing -
+				        prev.exits[m_prevExit].bearing)) > mrpt::DEG2RAD(45.0))
+				{
+					if (prev.exits[m_prevExit].edge < 0)
+						prev.exits[m_prevExit].explored = false;
+					prev.exits[actual].explored = true;
+					if (logger)
+						logger(
+						    "left node " + std::to_string(m_prevNode) +
+						    " by another exit than chosen");
+					m_prevExit = actual;
+				}
+				break;
+			}
+	}
 	if (m_prevNode >= 0 && in >= 0)
 	{
 		// A new edge unless we came back along a known one.
