@@ -242,3 +242,23 @@ TEST(gvgmap_sim, ctrlCKeepsWhatWasRecorded)
 	EXPECT_EQ(gt["poses"].size(), scans);
 	EXPECT_LT(gt["sim_time_s"].get<double>(), 150.0);
 }
+
+TEST(gvgmap_sim, collisionsAreCountedWhereTheyBegin)
+{
+	// The straight corridor has walls at y = +-1: a waypoint beyond the
+	// north wall makes the robot (radius 0.25 m) touch it at y = 0.75.
+	const std::string dir = freshDir("sim_collision");
+	const auto r = runSim(
+	    {"--world", world("straight.yaml"), "--waypoints", "5,0;6,3", "--out",
+	     dir + "/out", "--no-camera", "--max-time", "30"},
+	    dir);
+	ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 2) << r.err;
+	const auto gt = readJson(dir + "/out/ground_truth.json");
+	ASSERT_GE(gt["collisions"].get<int>(), 1);
+	ASSERT_EQ(gt["collision_poses"].size(), gt["collisions"].get<size_t>());
+	const auto& c = gt["collision_poses"][0];
+	EXPECT_NEAR(c["y"].get<double>(), 0.75, 0.03);
+	EXPECT_GT(c["x"].get<double>(), 5.0);
+	EXPECT_LT(c["x"].get<double>(), 6.5);
+	EXPECT_GT(c["t"].get<double>(), 0.0);
+}

@@ -141,7 +141,14 @@ TSimStepData CSimSession::step(double v, double w)
 	const double t = m_robot.time();
 	const bool touching = clearance() < m_opts.robot.radius;
 	if (touching && !m_inCollision)
+	{
 		m_collisions++;
+		const auto p = m_robot.truePose();
+		m_collisionsJson << (m_collisions > 1 ? ",\n" : "")
+		                 << "    {\"t\": " << jsonNumber(t)
+		                 << ", \"x\": " << jsonNumber(p.x)
+		                 << ", \"y\": " << jsonNumber(p.y) << "}";
+	}
 	m_inCollision = touching;
 	// Sensor instants are multiples of their periods (no drift).
 	if (t + 1e-9 >= m_nextScan)
@@ -328,6 +335,8 @@ void CSimSession::writeGroundTruth() const
 		    s << "  \"poses\": [\n" << m_posesJson.str() << "\n  ],\n";
 		    s << "  \"images\": [\n" << m_imagesJson.str() << "\n  ],\n";
 		    s << "  \"collisions\": " << m_collisions << ",\n";
+		    s << "  \"collision_poses\": [\n"
+		      << m_collisionsJson.str() << "\n  ],\n";
 		    s << "  \"distance_m\": " << jsonNumber(m_robot.distance())
 		      << ",\n";
 		    s << "  \"sim_time_s\": " << jsonNumber(m_robot.time()) << "\n}\n";

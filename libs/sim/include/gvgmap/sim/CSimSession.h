@@ -107,6 +107,7 @@ private:
 	mrpt::io::CFileOutputStream m_rawlog;
 	bool m_finished = false, m_inCollision = false;
 	size_t m_scans = 0, m_images = 0, m_collisions = 0;
+	std::ostringstream m_collisionsJson;  //!< where each collision began
 	double m_nextScan = 0, m_nextImage = 0;
 	mrpt::math::TPose2D m_lastOdometry;
 	std::vector<mrpt::obs::CObservation::Ptr> m_pendingImages;  //!< SF layout
