@@ -125,6 +125,29 @@ constexpr double kOpenSpaceDistance = 1.5;  // [m] nearest obstacle farther
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
 const double kWallCoarse = mrpt::DEG2RAD(1.0);   // and its step
 
+constexpr size_t kNotFound = static_cast<size_t>(-1);
+
+/** Index of the first path point outside the circle (centre, radius),
+ * searching forwards from `from`, or backwards from the end; npos if none.
+ * Where the path crosses a node's exit circle gives the exit it used. */
+size_t firstOutside(
+    const std::vector<TPoint2D>& path, size_t from, const TPoint2D& centre,
+    double radius, bool backwards = false)
+{
+	for (size_t i = 0; i + from < path.size(); i++)
+	{
+		const size_t k = backwards ? path.size() - 1 - i : from + i;
+		if ((path[k] - centre).norm() >= radius)
+			return k;
+	}
+	return kNotFound;
+}
+
+double bearing(const TPoint2D& from, const TPoint2D& to)
+{
+	return std::atan2(to.y - from.y, to.x - from.x);
+}
+
 double wrapHalfPi(double a)  // direction of a line: modulo pi
 {
 	return a - M_PI * std::round(a / M_PI);
@@ -533,13 +556,10 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	// The exit we came through points to where the path crossed the exit
 	// circle (the arrival heading misleads after a curved approach in an
 	// open space); in the node's stored frame.
-	double back = pose.phi + M_PI;
-	for (auto it = m_edgePath.rbegin(); it != m_edgePath.rend(); ++it)
-		if ((*it - c.position).norm() >= m_opts.exit_circle_radius)
-		{
-			back = std::atan2(it->y - c.position.y, it->x - c.position.x);
-			break;
-		}
+	const size_t kIn = firstOutside(
+	    m_edgePath, 0, c.position, m_opts.exit_circle_radius, true);
+	const double back = kIn != kNotFound ? bearing(c.position, m_edgePath[kIn])
+	                                     : pose.phi + M_PI;
 	const int in = nearestExit(node, back + frameDelta);
 	if (m_prevNode >= 0 && m_prevExit >= 0)
 	{
@@ -548,27 +568,26 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		// another branch). The chosen one, if not driven, stays to explore.
 		auto& prev = m_graph.nodes[m_prevNode];
 		const TPoint2D pp(prev.pose.x, prev.pose.y);
-		for (const auto& p : m_edgePath)
-			if ((p - pp).norm() >= m_opts.exit_circle_radius)
+		const size_t kOut =
+		    firstOutside(m_edgePath, 0, pp, m_opts.exit_circle_radius);
+		if (kOut != kNotFound)
+		{
+			const int actual = nearestExit(prev, bearing(pp, m_edgePath[kOut]));
+			if (actual >= 0 && actual != m_prevExit &&
+			    std::abs(wrapToPi(
+			        prev.exits[actual].bearing -
+			        prev.exits[m_prevExit].bearing)) > mrpt::DEG2RAD(45.0))
 			{
-				const int actual =
-				    nearestExit(prev, std::atan2(p.y - pp.y, p.x - pp.x));
-				if (actual >= 0 && actual != m_prevExit &&
-				    std::abs(wrapToPi(
-				        prev.exits[actual].bearing -
-				        prev.exits[m_prevExit].bearing)) > mrpt::DEG2RAD(45.0))
-				{
-					if (prev.exits[m_prevExit].edge < 0)
-						prev.exits[m_prevExit].explored = false;
-					prev.exits[actual].explored = true;
-					if (logger)
-						logger(
-						    "left node " + std::to_string(m_prevNode) +
-						    " by another exit than chosen");
-					m_prevExit = actual;
-				}
-				break;
+				if (prev.exits[m_prevExit].edge < 0)
+					prev.exits[m_prevExit].explored = false;
+				prev.exits[actual].explored = true;
+				if (logger)
+					logger(
+					    "left node " + std::to_string(m_prevNode) +
+					    " by another exit than chosen");
+				m_prevExit = actual;
 			}
+		}
 	}
 	if (m_prevNode >= 0 && in >= 0)
 	{
@@ -604,18 +623,14 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 						bd = (m_edgePath[k] - fp).norm();
 						best = k;
 					}
-				size_t out = best;
-				while (out < m_edgePath.size() &&
-				       (m_edgePath[out] - fp).norm() <
-				           m_opts.exit_circle_radius)
-					out++;
+				const size_t out = firstOutside(
+				    m_edgePath, best, fp, m_opts.exit_circle_radius);
 				if (far != static_cast<int>(id) && far != m_prevNode &&
-				    bd < m_opts.same_node_distance && out < m_edgePath.size())
+				    bd < m_opts.same_node_distance && out != kNotFound)
 				{
-					const TPoint2D d = m_edgePath[out] - fp;
 					fromNode = far;
-					fromExit =
-					    nearestExit(m_graph.nodes[far], std::atan2(d.y, d.x));
+					fromExit = nearestExit(
+					    m_graph.nodes[far], bearing(fp, m_edgePath[out]));
 					pathStart = best;
 					for (size_t k = 1; k <= best; k++)
 						skipped += (m_edgePath[k] - m_edgePath[k - 1]).norm();
