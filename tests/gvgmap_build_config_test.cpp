@@ -222,3 +222,46 @@ TEST(GvgmapSimConfig, writeConfigWritesEveryOption)
 		EXPECT_TRUE(read.count(k))
 		    << "option '" << k << "' is written but never read";
 }
+
+TEST(ShippedConfigFiles, areWhatWriteConfigWritesEvenInPlace)
+{
+	// Each shipped ini is the app's --write-config output, and rewriting it
+	// in place changes nothing (MRPT's CConfigFile used to keep the loaded
+	// keys beside the new padded ones, doubling every key).
+	for (const std::string app :
+	     {"gvgmap-build", "gvgmap-sim", "gvgmap-explore"})
+	{
+		SCOPED_TRACE(app);
+		const std::string shipped =
+		    std::string(GVGMAP_SOURCE_DIR) + "/config-ini/" + app + ".ini";
+		const std::string dir = freshDir("config_in_place_" + app);
+		const std::string ini = dir + "/" + app + ".ini";
+		fs::copy_file(shipped, ini);
+		const std::string cmd =
+		    shellQuote(std::string(GVGMAP_BINARY_DIR) + "/bin/" + app) +
+		    " --write-config " + shellQuote(ini);
+		ASSERT_EQ(runShell(cmd, dir).exitCode, 0);
+		ASSERT_EQ(runShell(cmd, dir).exitCode, 0);
+		EXPECT_EQ(readText(ini), readText(shipped))
+		    << "regenerate " << shipped << " with: " << app
+		    << " --write-config " << shipped;
+		// No key twice in a section.
+		std::string section;
+		std::set<std::string> seen;
+		std::istringstream lines(readText(shipped));
+		size_t keys = 0;
+		for (std::string l; std::getline(lines, l);)
+		{
+			std::smatch m;
+			if (std::regex_match(l, m, std::regex(R"(\[(\w+)\].*)")))
+				section = m[1];
+			else if (std::regex_match(l, m, std::regex(R"(\s*(\w+)\s*=.*)")))
+			{
+				keys++;
+				EXPECT_TRUE(seen.insert(section + "." + m[1].str()).second)
+				    << section << "." << m[1] << " twice in " << shipped;
+			}
+		}
+		EXPECT_GT(keys, 20u);
+	}
+}

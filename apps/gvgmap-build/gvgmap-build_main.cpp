@@ -6,6 +6,7 @@
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/core/exceptions.h>
 #include "../common/parseCommandLine.h"
+#include "../common/writeConfigFile.h"
 
 #include <csignal>
 #include <filesystem>
@@ -35,8 +36,22 @@ int main(int argc, char** argv)
 	{
 		if (argDump.isSet())
 		{
-			mrpt::config::CConfigFile out(argDump.getValue());
-			app.options.saveToConfigFile(out);
+			gvgmap::apps::writeConfigFile(
+			    argDump.getValue(),
+			    "; gvgmap-build configuration: every tunable, with its unit "
+			    "and default.\n"
+			    "; Regenerate with: gvgmap-build --write-config "
+			    "config-ini/gvgmap-build.ini\n"
+			    "; Use with:       gvgmap-build --input FILE --out DIR "
+			    "--config config-ini/gvgmap-build.ini\n"
+			    "; Sections follow the pipeline of the paper (section 2): scan "
+			    "filter ->\n"
+			    "; segmentation -> wall tracker -> events -> hypotheses -> "
+			    "local GVG ->\n"
+			    "; ICP odometry -> incremental GVG builder -> layout -> "
+			    "outputs.\n",
+			    [&](mrpt::config::CConfigFileBase& c)
+			    { app.options.saveToConfigFile(c); });
 			return 0;
 		}
 		if (!argIn.isSet() || !argOut.isSet())

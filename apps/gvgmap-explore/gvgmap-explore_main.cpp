@@ -7,6 +7,7 @@
 
 #include <mrpt/config/CConfigFile.h>
 #include "../common/parseCommandLine.h"
+#include "../common/writeConfigFile.h"
 
 #include <csignal>
 #include <filesystem>
@@ -55,9 +56,23 @@ int main(int argc, char** argv)
 		gvg::TExplorerOptions exOpts;
 		if (argDump.isSet())
 		{
-			mrpt::config::CConfigFile out(argDump.getValue());
-			simOpts.saveToConfigFile(out, "");
-			exOpts.saveToConfigFile(out, "explorer");
+			apps::writeConfigFile(
+			    argDump.getValue(),
+			    "; gvgmap-explore configuration: the simulator (as "
+			    "gvgmap-sim.ini) and the\n"
+			    "; exploration loop ([explorer], plus its own [scan_filter], "
+			    "[segmentation]\n"
+			    "; and [local_gvg] sections), every key with its unit and "
+			    "default.\n"
+			    "; Regenerate with: gvgmap-explore --write-config "
+			    "config-ini/gvgmap-explore.ini\n"
+			    "; Use with:       gvgmap-explore --world W --out DIR --config "
+			    "config-ini/gvgmap-explore.ini\n",
+			    [&](mrpt::config::CConfigFileBase& c)
+			    {
+				    simOpts.saveToConfigFile(c, "");
+				    exOpts.saveToConfigFile(c, "explorer");
+			    });
 			return 0;
 		}
 		if (!argWorld.isSet() || !argOut.isSet())

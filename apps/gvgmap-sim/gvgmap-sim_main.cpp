@@ -8,6 +8,7 @@
 
 #include <mrpt/config/CConfigFile.h>
 #include "../common/parseCommandLine.h"
+#include "../common/writeConfigFile.h"
 
 #include <csignal>
 #include <filesystem>
@@ -59,8 +60,27 @@ int main(int argc, char** argv)
 		sim::TSimOptions opts;
 		if (argDump.isSet())
 		{
-			mrpt::config::CConfigFile out(argDump.getValue());
-			opts.saveToConfigFile(out, "");
+			apps::writeConfigFile(
+			    argDump.getValue(),
+			    "; gvgmap-sim configuration: every sensor and simulation "
+			    "parameter, with its\n"
+			    "; unit and default (the defaults: SICK LMS200 at 10 Hz, "
+			    "640x480 pan-tilt\n"
+			    "; camera at 5 Hz, differential-drive base with odometry "
+			    "noise).\n"
+			    "; Regenerate with: gvgmap-sim --write-config "
+			    "config-ini/gvgmap-sim.ini\n"
+			    "; Use with:       gvgmap-sim --world W --waypoints ... --out "
+			    "DIR --config config-ini/gvgmap-sim.ini\n"
+			    "; Hokuyo UTM-30LX-like laser: [laser] aperture_deg = 270, "
+			    "beams = 1081,\n"
+			    "; max_range = 30, range_std = 0.03, rate_hz = 40.\n"
+			    "; Camera frames: robot -> laser pose -> T_sc -> pan, tilt -> "
+			    "optical frame;\n"
+			    "; CObservationImage::cameraPose records the whole chain (see "
+			    "README).\n",
+			    [&](mrpt::config::CConfigFileBase& c)
+			    { opts.saveToConfigFile(c, ""); });
 			return 0;
 		}
 		if (!argWorld.isSet() || !argOut.isSet())
