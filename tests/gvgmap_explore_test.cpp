@@ -98,24 +98,34 @@ TEST(gvgmap_explore, nineLookAlikeCrossings)
 	    "grid3x3 seed 2");
 }
 
-TEST(gvgmap_explore, realBuildingMapFreiburg079)
+TEST(gvgmap_explore, realBuildingMaps)
 {
-	// Not the targets yet (complete, junction P/R 0.95): floors
-	// below what it does today, so that regressions show (README, Results).
-	const std::string map =
-	    std::string(GVGMAP_SHARED_DIR) + "/datasets/maps/Freiburg79_scan.png";
-	if (!fs::exists(map))
-		GTEST_SKIP() << map
+	// Not all the targets yet (junction P/R 0.95 on both, Intel
+	// complete): floors just below what it does today, so that regressions
+	// show (README, Results).
+	const std::string maps = std::string(GVGMAP_SHARED_DIR) + "/datasets/maps/";
+	if (!fs::exists(maps + "Freiburg79_scan.png"))
+		GTEST_SKIP() << maps
 		             << " absent (../shared/datasets not beside the "
 		                "repository)";
-	const auto r =
-	    explore(map, {"--resolution", "0.05", "--max-time", "900"}, -1);
-	EXPECT_EQ(r["collisions"].get<int>(), 0);
-	EXPECT_GE(r["nodes"].get<int>(), 15);
-	EXPECT_GT(r["coverage"].get<double>(), 0.95);
-	const auto& j = r["eval"]["junctions"];
-	EXPECT_GE(j["precision"].get<double>(), 0.4);
-	EXPECT_GE(j["recall"].get<double>(), 0.3);
+	const auto fr = explore(
+	    maps + "Freiburg79_scan.png",
+	    {"--resolution", "0.05", "--max-time", "900"}, -1);
+	EXPECT_TRUE(fr["complete"].get<bool>());  // measured: after 501 s
+	EXPECT_EQ(fr["collisions"].get<int>(), 0);
+	EXPECT_GT(fr["coverage"].get<double>(), 0.95);  // measured: 0.994
+	const auto& j = fr["eval"]["junctions"];
+	EXPECT_GE(j["precision"].get<double>(), 0.9);  // measured: 1.0
+	EXPECT_GE(j["recall"].get<double>(), 0.75);    // measured: 0.82
+
+	const auto in = explore(
+	    maps + "lab_intel.png", {"--resolution", "0.05", "--max-time", "1500"},
+	    -1);
+	EXPECT_EQ(in["collisions"].get<int>(), 0);
+	EXPECT_GT(in["coverage"].get<double>(), 0.95);  // measured: 0.989
+	const auto& ji = in["eval"]["junctions"];
+	EXPECT_GE(ji["precision"].get<double>(), 0.7);  // measured: 0.79
+	EXPECT_GE(ji["recall"].get<double>(), 0.5);     // measured: 0.58
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

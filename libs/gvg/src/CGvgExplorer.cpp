@@ -31,6 +31,7 @@ void TExplorerOptions::loadFromConfigFile(
 	filter.loadFromConfigFile(c, "scan_filter");
 	segmentation.loadFromConfigFile(c, "segmentation");
 	localGvg.loadFromConfigFile(c, "local_gvg");
+	heading.loadFromConfigFile(c, "heading_correction");
 	MRPT_LOAD_CONFIG_VAR(max_v, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_w, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(lookahead, double, c, s);
@@ -38,6 +39,9 @@ void TExplorerOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(leave_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(same_node_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(node_position_sigma, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(node_heading_sigma_deg, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(odometry_drift, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(odometry_heading_drift_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(detect_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(turn_in_place_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(safety_distance, double, c, s);
@@ -60,6 +64,7 @@ void TExplorerOptions::saveToConfigFile(
 	filter.saveToConfigFile(c, "scan_filter");
 	segmentation.saveToConfigFile(c, "segmentation");
 	localGvg.saveToConfigFile(c, "local_gvg");
+	heading.saveToConfigFile(c, "heading_correction");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_v, "[m/s] exploration speed");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_w, "[rad/s] turn rate limit");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(lookahead, "[m] pursuit point along the GVG");
@@ -69,6 +74,14 @@ void TExplorerOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(same_node_distance, "[m] re-visit gate");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    node_position_sigma, "[m] error of a re-visited meet-point position");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    node_heading_sigma_deg,
+	    "[deg] error of the heading measured on a re-visit (walls)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    odometry_drift, "[m/m] position drift of the corrected odometry");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    odometry_heading_drift_deg,
+	    "[deg/m] heading drift of the corrected odometry");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    detect_distance, "[m] meet-points tracked nearer");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
@@ -124,8 +137,13 @@ constexpr double kRidgeTolerance = 0.25;    // [m] equidistance to two obstacles
 constexpr double kOpenSpaceDistance = 1.5;  // [m] nearest obstacle farther
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
 const double kWallCoarse = mrpt::DEG2RAD(1.0);   // and its step
+// A junction driven through this far from all its exits has one more.
+const double kNewExitAngle = mrpt::DEG2RAD(55.0);
+// A path leaving a node this far from the chosen exit took another one.
+const double kOtherExitAngle = mrpt::DEG2RAD(30.0);
 
 constexpr size_t kNotFound = static_cast<size_t>(-1);
+constexpr double kObstacleMemory = 1.0;  // [s] of near returns for safety
 
 /** Index of the first path point outside the circle (centre, radius),
  * searching forwards from `from`, or backwards from the end; npos if none.
@@ -151,6 +169,38 @@ double bearing(const TPoint2D& from, const TPoint2D& to)
 double wrapHalfPi(double a)  // direction of a line: modulo pi
 {
 	return a - M_PI * std::round(a / M_PI);
+}
+
+/** Type of a node from its exits, relative to the arrival heading. */
+laser::TMeetPointType nodeType(
+    const TMeetPoint& n, bool deadEnd, double arrivalHeading,
+    double openSpaceClearance)
+{
+	using T = laser::TMeetPointType;
+	const size_t degree = n.exits.size();
+	if (deadEnd || degree == 1)
+		return T::DeadEnd;
+	if (n.clearance >= openSpaceClearance || degree >= 5)
+		return T::OpenSpace;
+	if (degree == 4)
+		return T::Crossing;
+	if (degree != 3)
+		return T::Unknown;
+	// A branch straight on -> the corridor goes on with a branch left or
+	// right; none -> the corridor ends on it.
+	T t = T::TJunctionEnd;
+	for (const auto& e : n.exits)
+		if (std::abs(wrapToPi(e.bearing - arrivalHeading)) <
+		    mrpt::DEG2RAD(35.0))
+			for (const auto& o : n.exits)
+			{
+				const double rel = wrapToPi(o.bearing - arrivalHeading);
+				if (rel > mrpt::DEG2RAD(45.0) && rel < mrpt::DEG2RAD(135.0))
+					t = T::TJunctionLeft;
+				if (rel < -mrpt::DEG2RAD(45.0) && rel > -mrpt::DEG2RAD(135.0))
+					t = T::TJunctionRight;
+			}
+	return t;
 }
 
 struct TLocalGraph
@@ -287,7 +337,10 @@ std::optional<TPoint2D> gvgTarget(
 	return err(t1) <= err(t2) ? t1 : t2;
 }
 
-CGvgExplorer::CGvgExplorer(const TExplorerOptions& o) : m_opts(o) {}
+CGvgExplorer::CGvgExplorer(const TExplorerOptions& o)
+    : m_opts(o), m_headingCorrection(o.heading)
+{
+}
 
 uint32_t CGvgExplorer::addOrMatchNode(
     const TCandidate& c, const TPose2D& pose, bool& isNew)
@@ -324,38 +377,35 @@ uint32_t CGvgExplorer::addOrMatchNode(
 		e.bearing = b;
 		n.exits.push_back(e);
 	}
-	using T = laser::TMeetPointType;
-	if (c.deadEnd || n.degree == 1)
-		n.type = T::DeadEnd;
-	else if (c.clearance >= m_opts.open_space_clearance || n.degree >= 5)
-		n.type = T::OpenSpace;
-	else if (n.degree == 4)
-		n.type = T::Crossing;
-	else if (n.degree == 3)
-	{
-		// Relative to the arrival: a branch straight on -> the corridor goes
-		// on with a branch left or right; none -> the corridor ends on it.
-		T t = T::TJunctionEnd;
-		for (double b : c.exits)
-			if (std::abs(wrapToPi(b - pose.phi)) < mrpt::DEG2RAD(35.0))
-			{
-				for (double o : c.exits)
-				{
-					const double rel = wrapToPi(o - pose.phi);
-					if (rel > mrpt::DEG2RAD(45.0) && rel < mrpt::DEG2RAD(135.0))
-						t = T::TJunctionLeft;
-					if (rel < -mrpt::DEG2RAD(45.0) &&
-					    rel > -mrpt::DEG2RAD(135.0))
-						t = T::TJunctionRight;
-				}
-			}
-		n.type = t;
-	}
+	n.type = nodeType(n, c.deadEnd, pose.phi, m_opts.open_space_clearance);
 	n.observations = 1;
 	n.visits = 1;
 	n.firstSeen = m_time;
 	m_graph.nodes.push_back(n);
 	return n.id;
+}
+
+int CGvgExplorer::drivenExit(uint32_t node, double bearing)
+{
+	auto& n = m_graph.nodes[node];
+	const int k = nearestExit(n, bearing);
+	if (k >= 0 &&
+	    (n.exits.size() < 3 ||
+	     std::abs(wrapToPi(n.exits[k].bearing - bearing)) < kNewExitAngle))
+		return k;
+	if (k < 0)
+		return k;
+	TExit e;
+	e.bearing = bearing;
+	e.explored = true;
+	n.exits.push_back(e);
+	n.degree = static_cast<uint32_t>(n.exits.size());
+	n.type = nodeType(n, false, n.pose.phi, m_opts.open_space_clearance);
+	if (logger)
+		logger(
+		    "node " + std::to_string(node) + ": new exit " +
+		    std::to_string(static_cast<int>(mrpt::RAD2DEG(bearing))));
+	return static_cast<int>(n.exits.size()) - 1;
 }
 
 void CGvgExplorer::leaveThrough(uint32_t node, int exit)
@@ -505,6 +555,24 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 {
 	bool isNew = false;
 	const uint32_t id = addOrMatchNode(c, pose, isNew);
+	if (m_plannedEdge >= 0 && m_prevNode >= 0)
+	{
+		// Travelling a known edge and not at its far node: the robot could
+		// not follow it (clutter, a branch it cannot tell apart). Twice, and
+		// the planner gives it up instead of sending the robot round again.
+		const auto& pe = m_graph.edges[m_plannedEdge];
+		const uint32_t expected =
+		    pe.from == static_cast<uint32_t>(m_prevNode) ? pe.to : pe.from;
+		if (id != expected && ++m_edgeFailures[m_plannedEdge] >= 2)
+		{
+			m_avoidEdges.insert(static_cast<uint32_t>(m_plannedEdge));
+			if (logger)
+				logger(
+				    "edge " + std::to_string(m_plannedEdge) +
+				    " not followed twice: avoided");
+		}
+	}
+	m_plannedEdge = -1;
 	auto& node = m_graph.nodes[id];
 	// The node as measured on arrival, in the frame the robot left the
 	// previous node in: with the edge, what the layout optimisation uses.
@@ -537,18 +605,26 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		observed =
 		    (mrpt::poses::CPose2D() - mrpt::poses::CPose2D(fullFix)).asTPose() +
 		    node.pose;
-		// The heading from the walls is good to a fraction of a degree: all
-		// of it. The position of a meet-point seen once more is good to
-		// ~0.2 m only: weighed against the drift since the last fix.
-		const double sOdo = 0.05 + 0.03 * m_sinceFix;
-		const double k = sOdo * sOdo /
-		                 (sOdo * sOdo + m_opts.node_position_sigma *
-		                                    m_opts.node_position_sigma);
+		// Both the node as seen again (its position to ~0.2 m, its heading
+		// from the walls to a fraction of a degree) and the odometry (its
+		// heading corrected with the walls: it drifts slowly) are
+		// uncertain: each correction weighed against the drift since the
+		// last one.
+		auto gain = [](double sOdo, double sNode)
+		{ return sOdo * sOdo / (sOdo * sOdo + sNode * sNode); };
+		const double k = gain(
+		    0.02 + m_opts.odometry_drift * m_sinceFix,
+		    m_opts.node_position_sigma);
+		const double kh = gain(
+		    mrpt::DEG2RAD(0.1 + m_opts.odometry_heading_drift_deg * m_sinceFix),
+		    mrpt::DEG2RAD(m_opts.node_heading_sigma_deg));
+		const double dh = delta * kh;
+		const double ch = std::cos(dh), sh = std::sin(dh);
 		const TPoint2D target =
 		    c.position + (TPoint2D(node.pose.x, node.pose.y) - c.position) * k;
 		const TPose2D fix(
-		    target.x - (cd * c.position.x - sd * c.position.y),
-		    target.y - (sd * c.position.x + cd * c.position.y), delta);
+		    target.x - (ch * c.position.x - sh * c.position.y),
+		    target.y - (sh * c.position.x + ch * c.position.y), dh);
 		m_correction = fix + m_correction;
 		m_sinceFix = 0;
 		m_gvgPose.reset();  // its pose is in the old frame: recompute
@@ -560,7 +636,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	    m_edgePath, 0, c.position, m_opts.exit_circle_radius, true);
 	const double back = kIn != kNotFound ? bearing(c.position, m_edgePath[kIn])
 	                                     : pose.phi + M_PI;
-	const int in = nearestExit(node, back + frameDelta);
+	const int in = drivenExit(id, back + frameDelta);
 	if (m_prevNode >= 0 && m_prevExit >= 0)
 	{
 		// The exit actually driven out of: where the path left the
@@ -572,11 +648,13 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		    firstOutside(m_edgePath, 0, pp, m_opts.exit_circle_radius);
 		if (kOut != kNotFound)
 		{
-			const int actual = nearestExit(prev, bearing(pp, m_edgePath[kOut]));
+			// Another exit is nearer to where the path left, and the chosen
+			// one clearly not it (two exits may be only ~45 deg apart).
+			const double left = bearing(pp, m_edgePath[kOut]);
+			const int actual = drivenExit(m_prevNode, left);
 			if (actual >= 0 && actual != m_prevExit &&
-			    std::abs(wrapToPi(
-			        prev.exits[actual].bearing -
-			        prev.exits[m_prevExit].bearing)) > mrpt::DEG2RAD(45.0))
+			    std::abs(wrapToPi(left - prev.exits[m_prevExit].bearing)) >
+			        kOtherExitAngle)
 			{
 				if (prev.exits[m_prevExit].edge < 0)
 					prev.exits[m_prevExit].explored = false;
@@ -629,8 +707,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 				    bd < m_opts.same_node_distance && out != kNotFound)
 				{
 					fromNode = far;
-					fromExit = nearestExit(
-					    m_graph.nodes[far], bearing(fp, m_edgePath[out]));
+					fromExit = drivenExit(far, bearing(fp, m_edgePath[out]));
 					pathStart = best;
 					for (size_t k = 1; k <= best; k++)
 						skipped += (m_edgePath[k] - m_edgePath[k - 1]).norm();
@@ -673,7 +750,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		node.exits[in].explored = true;
 	}
 	// Next: an unexplored exit here, or the nearest node with one.
-	const auto plan = planNextExit(m_graph, id);
+	const auto plan = planNextExit(m_graph, id, m_avoidEdges);
 	if (logger)
 	{
 		std::string ex;
@@ -700,14 +777,42 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	const int out =
 	    plan->path.empty() ? plan->goalExit : plan->path.front().second;
 	leaveThrough(id, out);
+	m_plannedEdge =
+	    plan->edges.empty() ? -1 : static_cast<int>(plan->edges.front());
 }
 
-double CGvgExplorer::safeSpeed(
-    const mrpt::obs::CObservation2DRangeScan& scan, double v, double w) const
+double safeSpeed(
+    const std::vector<TPoint2D>& obstacles, double v, double w,
+    double robotRadius)
 {
+	const double R = robotRadius + 0.03;
+	// Along the arc the command describes, the first footprint position
+	// that comes nearer than R to an obstacle it is approaching.
+	const double k = v > 1e-3 ? w / v : 0;
+	for (double len = 0.02; len <= 1.0; len += 0.02)
+	{
+		const TPoint2D c =
+		    std::abs(k) < 1e-6
+		        ? TPoint2D(len, 0)
+		        : TPoint2D(std::sin(k * len) / k, (1 - std::cos(k * len)) / k);
+		for (const auto& p : obstacles)
+		{
+			const double d = (p - c).norm();
+			if (d < R && d < p.norm() - 1e-3)
+				return std::max(0.0, len - 0.05);
+		}
+	}
+	return 1.0;
+}
+
+void CGvgExplorer::rememberObstacles(
+    const mrpt::obs::CObservation2DRangeScan& scan, const TPose2D& odometry)
+{
+	// Near returns of the last second, odometry frame: the laser sees only
+	// ahead, and an arc also sweeps beside the robot.
 	const auto sp = mrpt::poses::CPose2D(scan.sensorPose);
-	const double R = m_opts.robot_radius + 0.03;
-	std::vector<TPoint2D> pts;
+	const mrpt::poses::CPose2D robot(odometry);
+	auto& pts = m_recentObstacles.emplace_back(m_time, std::vector<TPoint2D>());
 	const size_t n = scan.getScanSize();
 	const double step = n > 1 ? scan.aperture / (n - 1) : 0;
 	for (size_t i = 0; i < n; i++)
@@ -719,36 +824,36 @@ double CGvgExplorer::safeSpeed(
 			continue;
 		const double a =
 		    (scan.rightToLeft ? 1 : -1) * (-0.5 * scan.aperture + i * step);
+		double x, y;
+		sp.composePoint(r * std::cos(a), r * std::sin(a), x, y);
 		TPoint2D p;
-		sp.composePoint(r * std::cos(a), r * std::sin(a), p.x, p.y);
-		pts.push_back(p);
+		robot.composePoint(x, y, p.x, p.y);
+		pts.second.push_back(p);
 	}
-	// Along the arc the command describes, the first footprint position
-	// that comes nearer than R to an obstacle it is approaching.
-	const double k = v > 1e-3 ? w / v : 0;
-	for (double len = 0.02; len <= 1.0; len += 0.02)
-	{
-		const TPoint2D c =
-		    std::abs(k) < 1e-6
-		        ? TPoint2D(len, 0)
-		        : TPoint2D(std::sin(k * len) / k, (1 - std::cos(k * len)) / k);
-		for (const auto& p : pts)
-		{
-			const double d = (p - c).norm();
-			if (d < R && d < p.norm() - 1e-3)
-				return std::max(0.0, len - 0.05);
-		}
-	}
-	return 1.0;
+	while (!m_recentObstacles.empty() &&
+	       m_recentObstacles.front().first < m_time - kObstacleMemory)
+		m_recentObstacles.pop_front();
 }
 
 void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 {
 	control(in, v, w);
-	// A safety layer under every decision: never drive into what is ahead.
-	if (!in.scan || v <= 0)
+	if (!in.scan)
 		return;
-	const double safe = safeSpeed(*in.scan, v, w);
+	rememberObstacles(*in.scan, in.odometry);
+	// A safety layer under every decision: never drive into what is near.
+	if (v <= 0)
+		return;
+	const mrpt::poses::CPose2D robot(in.odometry);
+	std::vector<TPoint2D> near;
+	for (const auto& [t, pts] : m_recentObstacles)
+		for (const auto& p : pts)
+		{
+			TPoint2D q;
+			robot.inverseComposePoint(p.x, p.y, q.x, q.y);
+			near.push_back(q);
+		}
+	const double safe = safeSpeed(near, v, w, m_opts.robot_radius);
 	const double dt = m_lastStepTime ? in.time - *m_lastStepTime : 0;
 	m_lastStepTime = in.time;
 	if (safe >= 0.02 || v < 0.02)
@@ -774,7 +879,9 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 {
 	v = w = 0;
 	m_time = in.time;
-	const TPose2D pose = m_correction + in.odometry;
+	if (in.scan)
+		m_odometry = m_headingCorrection.update(*in.scan, in.odometry);
+	const TPose2D pose = m_correction + m_odometry;
 	if (!m_path.empty())
 	{
 		const double d =

@@ -85,3 +85,39 @@ TEST(explorationPlanning, nextExitIsTheNearestByPathLength)
 	EXPECT_FALSE(planNextExit(g, 2));
 	EXPECT_TRUE(planNextExit(g, 4));
 }
+
+TEST(explorationPlanning, anEdgeNoExitRecordsStillJoinsItsNodes)
+{
+	// 0 -1- 1 -1- 2, unexplored exit on 0. Node 1's west exit records a
+	// later edge (1 -> 3, a dead end west of it) instead of edge 0: from 2,
+	// the way to 0 goes on through 1's west exit all the same.
+	TGvgGraph g = chain({1, 1});
+	g.nodes[0].exits[0].explored = false;
+	for (auto& n : g.nodes)
+		n.pose = {static_cast<double>(n.id), 0, 0};
+	TMeetPoint dead;
+	dead.id = 3;
+	dead.pose = {1.0, -2.0, 0};
+	dead.exits.resize(1);
+	dead.exits[0].explored = true;
+	g.nodes.push_back(dead);
+	TGvgEdge e;
+	e.id = 2;
+	e.from = 1;
+	e.to = 3;
+	e.length = 2;
+	g.edges.push_back(e);
+	g.nodes[1].exits[0].edge = 2;
+	dead.exits[0].edge = 2;
+	// Edge 0's path leaves node 1 westwards (polyline in node 0's frame).
+	g.edges[0].polyline = {{0, 0}, {0.5, 0}, {1, 0}};
+	const auto p = planNextExit(g, 2);
+	ASSERT_TRUE(p);
+	EXPECT_EQ(p->goal, 0u);
+	EXPECT_DOUBLE_EQ(p->length, 2.0);
+	ASSERT_EQ(p->path.size(), 2u);
+	EXPECT_EQ(p->path[0], (std::pair<uint32_t, int>(2, 0)));  // 2 west
+	EXPECT_EQ(p->path[1], (std::pair<uint32_t, int>(1, 0)));  // 1 west
+	EXPECT_EQ(exitOfEdge(g, 1, 0), 0);
+	EXPECT_EQ(exitOfEdge(g, 1, 1), 1);
+}

@@ -21,13 +21,16 @@
 #include <gvgmap/gvg/IRobot.h>
 #include <gvgmap/gvg/TGvgGraph.h>
 #include <gvgmap/gvg/localGvg.h>
+#include <gvgmap/laser/CWallHeading.h>
 #include <gvgmap/laser/scanFilter.h>
 #include <gvgmap/laser/segmentation.h>
 #include <mrpt/config/CLoadableOptions.h>
 
+#include <deque>
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,15 +41,22 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	laser::TScanFilterOptions filter;
 	laser::TSegmentationOptions segmentation;
 	TLocalGvgOptions localGvg;
-	double max_v = 0.5;             //!< [m/s]
-	double max_w = 1.0;             //!< [rad/s]
-	double lookahead = 0.7;         //!< [m] along the local GVG
-	double arrive_distance = 0.25;  //!< [m] at a meet-point
+	laser::TWallHeadingOptions heading;  //!< [heading_correction]
+	double max_v = 0.5;                  //!< [m/s]
+	double max_w = 1.0;                  //!< [rad/s]
+	double lookahead = 0.7;              //!< [m] along the local GVG
+	double arrive_distance = 0.25;       //!< [m] at a meet-point
 	double leave_distance = 1.0;  //!< [m] the node just left is ignored nearer
 	double same_node_distance = 1.2;  //!< [m] re-visit gate (odometry)
 	/** [m] error of a meet-point position seen on a re-visit: the position
 	 * correction weighs it against the odometry drift since the last one */
 	double node_position_sigma = 0.2;
+	double node_heading_sigma_deg = 0.3;  //!< [deg] idem, its heading
+	/** Drift of the odometry (heading corrected with the walls) per metre
+	 * driven, position [m/m] and heading [deg/m]: how much a re-visit may
+	 * correct it (0.005, 0.02) */
+	double odometry_drift = 0.005;
+	double odometry_heading_drift_deg = 0.02;
 	double detect_distance = 4.0;   //!< [m] meet-points tracked nearer
 	double turn_in_place_deg = 50;  //!< larger heading errors: rotate only
 	double safety_distance = 0.35;  //!< [m] slow down nearer to an obstacle
@@ -94,6 +104,14 @@ std::optional<mrpt::math::TPoint2D> gvgTarget(
     const TLocalGvg& gvg, double heading, double length,
     const std::vector<mrpt::math::TPoint2D>& stops, double* offset = nullptr);
 
+/** The forward speed allowed for the command (v, w) by obstacle points
+ * (robot frame): the free length of the arc it describes before the
+ * footprint (robot_radius plus 3 cm) comes nearer to a point it is
+ * approaching, minus 5 cm, per second (at most 1). */
+double safeSpeed(
+    const std::vector<mrpt::math::TPoint2D>& obstacles, double v, double w,
+    double robotRadius);
+
 class CGvgExplorer
 {
 public:
@@ -101,13 +119,6 @@ public:
 
 	/** One control step; returns the velocity command. */
 	void step(const TRobotScan& in, double& v, double& w);
-	/** The forward speed allowed by the scan for the command (v, w): the
-	 * free length of the arc it describes before the footprint (plus 3 cm)
-	 * comes nearer to an obstacle, minus 5 cm, per second (at most 1). */
-	double safeSpeed(
-	    const mrpt::obs::CObservation2DRangeScan& scan, double v,
-	    double w) const;
-
 	bool done() const { return m_done; }
 	const TGvgGraph& graph() const { return m_graph; }
 	/** access | follow | done */
@@ -115,6 +126,9 @@ public:
 	size_t remainingExits() const { return m_graph.countUnexploredExits(); }
 	/** Receives one line per decision (arrivals, plans), for --verbose. */
 	std::function<void(const std::string&)> logger;
+	/** The last odometry pose with its heading corrected by scan matching
+	 * (before re-localisation on known nodes). */
+	const mrpt::math::TPose2D& correctedOdometry() const { return m_odometry; }
 	/** Odometry poses of every step (the driven path). */
 	const std::vector<mrpt::math::TPose2D>& path() const { return m_path; }
 
@@ -142,6 +156,10 @@ private:
 	uint32_t addOrMatchNode(
 	    const TCandidate& c, const mrpt::math::TPose2D& pose, bool& isNew);
 	void leaveThrough(uint32_t node, int exit);
+	/** The exit of `node` the robot drove through along `bearing`: the
+	 * nearest one, or a new one when a junction's nearest is far off (a
+	 * branch missed when the node was made; marked explored). */
+	int drivenExit(uint32_t node, double bearing);
 
 	TExplorerOptions m_opts;
 	TGvgGraph m_graph;
@@ -154,6 +172,9 @@ private:
 	 * it. */
 	bool m_turning = false;
 	int m_prevNode = -1, m_prevExit = -1;
+	int m_plannedEdge = -1;  //!< known edge being travelled, -1 if none
+	std::map<int, int> m_edgeFailures;  //!< edge -> arrivals elsewhere
+	std::set<uint32_t> m_avoidEdges;    //!< given up by the planner
 	mrpt::math::TPoint2D m_lastNodePos;
 	double m_travelled = 0;  //!< since the last node [m]
 	double m_sinceFix = 0;   //!< [m] driven since the last re-localisation
@@ -169,6 +190,12 @@ private:
 	laser::TFilteredScan m_scan;  //!< the scan of m_gvg
 	std::vector<mrpt::math::TPose2D> m_path;
 	double m_blockedTime = 0;  //!< [s] forward motion refused by safeSpeed
+	/** Near returns of the last scans (time, odometry frame), for safeSpeed */
+	std::deque<std::pair<double, std::vector<mrpt::math::TPoint2D>>>
+	    m_recentObstacles;
+	void rememberObstacles(
+	    const mrpt::obs::CObservation2DRangeScan& scan,
+	    const mrpt::math::TPose2D& odometry);
 	std::optional<double> m_lastStepTime;
 	/** Obstacle points (odometry frame) seen while accessing the GVG. */
 	std::vector<mrpt::math::TPoint2D> m_accessMemory;
@@ -188,6 +215,9 @@ private:
 	 * (back at a node of the graph, the robot knows where it is, and the
 	 * node's exits give its heading). */
 	mrpt::math::TPose2D m_correction{0, 0, 0};
+	/** The odometry with its heading drift removed by scan matching. */
+	laser::CWallHeading m_headingCorrection;
+	mrpt::math::TPose2D m_odometry{0, 0, 0};
 };
 
 }  // namespace gvgmap::gvg
