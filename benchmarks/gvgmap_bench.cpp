@@ -30,7 +30,12 @@
  * automatic iteration count.
  * Counters: nodes (GVG nodes at the end of the last pass), junctions (grid
  * junctions per scan), corridor_valid (fraction of scans with a tracked
- * corridor: wall events and hypotheses need one).
+ * corridor: wall events and hypotheses need one). BM_Ours also times every
+ * scan (std::chrono::steady_clock around process + processScan, wall clock)
+ * and reports the median_us and p90_us of the last full pass, and
+ * local_gvg_fraction, the fraction of its scans whose local GVG was
+ * computed (CScanProcessor skips it when the robot barely moved): most of
+ * the time per scan is the local GVG, so the mean hides a bimodal cost.
  * OpenCV runs single-threaded (cv::setNumThreads(1)) like our pipeline: the
  * ratio compares the cost per core.
  *
@@ -40,7 +45,9 @@
  * "ratio baseline/ours (median)" per log: the ratio of the "median"
  * aggregates when --benchmark_repetitions > 1, else of the single runs, in
  * CPU time (less sensitive than wall-clock time to the other jobs of a
- * shared machine) and in real time.
+ * shared machine) and in real time, with BM_Ours' median_us, p90_us and
+ * local_gvg_fraction beside it (their "median" aggregates, else the median
+ * over the runs).
  * Output is always the console format (use --benchmark_out=FILE
  * --benchmark_out_format=json for machine-readable results). */
 #include <benchmark/benchmark.h>
@@ -55,6 +62,8 @@
 #include <opencv2/core/utility.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -221,6 +230,18 @@ void finish(benchmark::State& state)
 
 // --- The whole per-scan pipeline and the grid baseline -------------------
 
+/** The q-quantile (0..1) of v, interpolating between ranks; 0 if empty. */
+double quantile(std::vector<double> v, double q)
+{
+	if (v.empty())
+		return 0;
+	std::sort(v.begin(), v.end());
+	const double r = q * static_cast<double>(v.size() - 1);
+	const size_t lo = static_cast<size_t>(std::floor(r));
+	const size_t hi = std::min(lo + 1, v.size() - 1);
+	return v[lo] + (v[hi] - v[lo]) * (r - static_cast<double>(lo));
+}
+
 void BM_Ours(benchmark::State& state, const TLog* log)
 {
 	if (!usable(state, *log))
@@ -229,16 +250,31 @@ void BM_Ours(benchmark::State& state, const TLog* log)
 	std::optional<gvg::CGvgBuilder> builder;
 	mapping::TScanResult sr;
 	size_t i = 0;
+	// Time [us] and local GVG flag of every scan of the current pass, and
+	// of the last full one (all passes are the same work: the last is as
+	// good as any, and warmed up).
+	std::vector<double> passTimes, lastTimes;
+	std::vector<char> passGvg, lastGvg;
+	passTimes.reserve(log->size());
+	passGvg.reserve(log->size());
 	for (auto _ : state)
 	{
 		if (i == log->size() || !proc)
 		{
 			state.PauseTiming();
+			if (i == log->size())
+			{
+				lastTimes.swap(passTimes);
+				lastGvg.swap(passGvg);
+			}
+			passTimes.clear();
+			passGvg.clear();
 			proc.emplace(scanOptions());
 			builder.emplace(builderOptions());
 			i = 0;
 			state.ResumeTiming();
 		}
+		const auto t0 = std::chrono::steady_clock::now();
 		if (log->jump[i])
 			proc->reset();
 		proc->process(*log->scans[i], log->increment[i], sr);
@@ -250,11 +286,27 @@ void BM_Ours(benchmark::State& state, const TLog* log)
 		in.truth = log->truth[i];
 		builder->processScan(in);
 		benchmark::ClobberMemory();
+		const auto t1 = std::chrono::steady_clock::now();
+		passTimes.push_back(
+		    std::chrono::duration<double, std::micro>(t1 - t0).count());
+		passGvg.push_back(sr.localGvgComputed);
 		i++;
 	}
 	finish(state);
 	state.counters["nodes"] =
 	    static_cast<double>(builder ? builder->graph().nodes.size() : 0);
+	if (i == log->size() || lastTimes.empty())  // else a partial pass
+	{
+		lastTimes.swap(passTimes);
+		lastGvg.swap(passGvg);
+	}
+	state.counters["median_us"] = quantile(lastTimes, 0.5);
+	state.counters["p90_us"] = quantile(lastTimes, 0.9);
+	state.counters["local_gvg_fraction"] =
+	    lastGvg.empty() ? 0.0
+	                    : static_cast<double>(std::count(
+	                          lastGvg.begin(), lastGvg.end(), char(1))) /
+	                          lastGvg.size();
 }
 
 void BM_GridBaseline(benchmark::State& state, const TLog* log)
@@ -449,10 +501,19 @@ public:
 			    toMicroseconds(r.GetAdjustedCPUTime(), r.time_unit),
 			    toMicroseconds(r.GetAdjustedRealTime(), r.time_unit)};
 			auto& times = m_times[r.run_name.function_name];
+			TCounters c;
+			for (const auto& [name, counter] : r.counters)
+				c[name] = counter.value;
 			if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+			{
 				times.median = t;
+				times.medianCounters = c;
+			}
 			else if (r.run_type == Run::RT_Iteration)
+			{
 				times.runs.push_back(t);
+				times.runCounters.push_back(c);
+			}
 		}
 		benchmark::ConsoleReporter::ReportRuns(runs);
 	}
@@ -481,11 +542,40 @@ public:
 		return TPerScan{med(&TPerScan::cpu), med(&TPerScan::real)};
 	}
 
+	/** Median of a user counter of a benchmark, like median(); nullopt
+	 * when it did not run or has no such counter. */
+	std::optional<double> medianCounter(
+	    const std::string& name, const std::string& counter) const
+	{
+		const auto it = m_times.find(name);
+		if (it == m_times.end())
+			return std::nullopt;
+		const auto& t = it->second;
+		if (t.median)
+		{
+			const auto c = t.medianCounters.find(counter);
+			if (c == t.medianCounters.end())
+				return std::nullopt;
+			return c->second;
+		}
+		std::vector<double> v;
+		for (const auto& run : t.runCounters)
+			if (const auto c = run.find(counter); c != run.end())
+				v.push_back(c->second);
+		if (v.empty())
+			return std::nullopt;
+		std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+		return v[v.size() / 2];
+	}
+
 private:
+	using TCounters = std::map<std::string, double>;
 	struct TTimes
 	{
 		std::optional<TPerScan> median;
 		std::vector<TPerScan> runs;
+		TCounters medianCounters;  //!< of the "median" aggregate
+		std::vector<TCounters> runCounters;
 	};
 	std::map<std::string, TTimes> m_times;
 };
@@ -564,6 +654,20 @@ int main(int argc, char** argv)
 		    log.name.c_str(), grid->cpu / ours->cpu, grid->cpu, ours->cpu,
 		    grid->real / ours->real, grid->real, ours->real);
 		std::cout << line;
+		const std::string oursName = "BM_Ours_" + log.name;
+		const auto med = reporter.medianCounter(oursName, "median_us");
+		const auto p90 = reporter.medianCounter(oursName, "p90_us");
+		const auto frac =
+		    reporter.medianCounter(oursName, "local_gvg_fraction");
+		if (med && p90 && frac)
+		{
+			std::snprintf(
+			    line, sizeof(line),
+			    "    ours per scan (wall clock, last pass): median %.1f us, "
+			    "p90 %.1f us; local GVG on %.0f%% of the scans\n",
+			    *med, *p90, 100 * *frac);
+			std::cout << line;
+		}
 	}
 	// The simulator's ratios (sim_bench.cpp).
 	const std::pair<const char*, const char*> simPairs[] = {

@@ -87,6 +87,12 @@ long long cross(const IPoint& o, const IPoint& a, const IPoint& b)
 bool badIntersection(const ISegment& s, const ISegment& t)
 {
 	const IPoint a = s.low(), b = s.high(), c = t.low(), d = t.high();
+	// Disjoint bounding boxes: no common point (most pairs of a scan).
+	if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) ||
+	    std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+	    std::max(a.y(), b.y()) < std::min(c.y(), d.y()) ||
+	    std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+		return false;
 	const bool shareEnd = a == c || a == d || b == c || b == d;
 	const long long d1 = cross(a, b, c), d2 = cross(a, b, d);
 	const long long d3 = cross(c, d, a), d4 = cross(c, d, b);
@@ -133,6 +139,22 @@ struct TVisibility
 	}
 };
 
+/** A Voronoi site in metres: the point a (== b) or the segment a-b. */
+struct TSite
+{
+	TPoint2D a, b;
+	bool point = true;
+	double distance(const TPoint2D& q) const
+	{
+		if (point)
+		{
+			const TPoint2D d = q - a;
+			return std::sqrt(d.x * d.x + d.y * d.y);
+		}
+		return distancePointSegment(q, a, b);
+	}
+};
+
 struct TGraph
 {
 	struct TNode
@@ -148,14 +170,24 @@ struct TGraph
 		double length;
 		bool alive = true;
 	};
+	/** The edge ids of a node, in creation order. */
+	struct TAdjacency
+	{
+		const int *first, *last;
+		const int* begin() const { return first; }
+		const int* end() const { return last; }
+	};
 	std::vector<TNode> nodes;
 	std::vector<TEdge> edges;
-	std::vector<std::vector<int>> adj;  // node -> edge ids
 
+	void clear()
+	{
+		nodes.clear();
+		edges.clear();
+	}
 	int addNode(const TNode& n)
 	{
 		nodes.push_back(n);
-		adj.emplace_back();
 		return static_cast<int>(nodes.size()) - 1;
 	}
 	void addEdge(int a, int b)
@@ -163,21 +195,78 @@ struct TGraph
 		if (a == b)
 			return;
 		edges.push_back({a, b, (nodes[a].p - nodes[b].p).norm()});
-		adj[a].push_back(static_cast<int>(edges.size()) - 1);
-		adj[b].push_back(static_cast<int>(edges.size()) - 1);
 	}
-	int degree(int n) const
+	/** Builds the adjacency once all edges are added: one array for all the
+	 * nodes (a vector per node cost an allocation per node). */
+	void buildAdjacency()
 	{
-		int d = 0;
-		for (int e : adj[n])
-			d += edges[e].alive ? 1 : 0;
-		return d;
+		const size_t n = nodes.size();
+		m_start.assign(n + 1, 0);
+		for (const auto& e : edges)
+		{
+			m_start[e.a + 1]++;
+			m_start[e.b + 1]++;
+		}
+		for (size_t i = 0; i < n; i++)
+			m_start[i + 1] += m_start[i];
+		m_degree.resize(n);
+		for (size_t i = 0; i < n; i++)
+			m_degree[i] = m_start[i + 1] - m_start[i];
+		m_adj.resize(m_start[n]);
+		m_fill.assign(m_start.begin(), m_start.end() - 1);
+		for (size_t k = 0; k < edges.size(); k++)
+		{
+			m_adj[m_fill[edges[k].a]++] = static_cast<int>(k);
+			m_adj[m_fill[edges[k].b]++] = static_cast<int>(k);
+		}
+	}
+	TAdjacency adj(int n) const
+	{
+		return {m_adj.data() + m_start[n], m_adj.data() + m_start[n + 1]};
+	}
+	/** Alive edges at node n. */
+	int degree(int n) const { return m_degree[n]; }
+	void kill(int e)
+	{
+		if (!edges[e].alive)
+			return;
+		edges[e].alive = false;
+		m_degree[edges[e].a]--;
+		m_degree[edges[e].b]--;
 	}
 	int other(int e, int n) const
 	{
 		return edges[e].a == n ? edges[e].b : edges[e].a;
 	}
+
+private:
+	std::vector<int> m_start, m_adj, m_fill, m_degree;
 };
+
+/** Everything computeLocalGvg() allocates, cleared but not freed between
+ * calls (one set per thread): ~20% of its time was malloc and free. */
+struct TWorkspace
+{
+	bp::default_voronoi_builder builder;
+	bp::voronoi_diagram<double> vd;
+	std::vector<ISegment> segs;
+	std::vector<IPoint> points;
+	std::vector<TPoint2D> pointM;                     // points, metres
+	std::vector<std::pair<TPoint2D, TPoint2D>> segM;  // segs, metres
+	TGraph g;
+	std::vector<int> vertexNode;
+	std::vector<double> vertexClearance;
+	std::vector<int> prune, junctions, group, parent;
+	std::vector<std::vector<int>> groups;
+};
+
+/** This thread's workspace. Not inlined: in a shared library every access
+ * to a thread_local is a call to __tls_get_addr, once per scan is enough. */
+[[gnu::noinline]] TWorkspace& workspace()
+{
+	thread_local TWorkspace ws;
+	return ws;
+}
 }  // namespace
 
 TLocalGvg computeLocalGvg(
@@ -186,10 +275,13 @@ TLocalGvg computeLocalGvg(
 {
 	TLocalGvg out;
 	const TPoint2D sensor(scan.sensorX, scan.sensorY);
+	TWorkspace& ws = workspace();
 
 	// 1. Sites, in integer mm, free of intersections (Boost's requirement).
-	std::vector<ISegment> segs;
-	std::vector<IPoint> points;
+	auto& segs = ws.segs;
+	auto& points = ws.points;
+	segs.clear();
+	points.clear();
 	for (const auto& s : seg.segments)
 	{
 		if (std::min((s.p0 - sensor).norm(), (s.p1 - sensor).norm()) >
@@ -201,24 +293,31 @@ TLocalGvg computeLocalGvg(
 		else
 			segs.emplace_back(a, b);
 	}
+	// The first bad pair (in i, j order) loses a segment, until none is left.
+	// A pair's verdict does not depend on the others, so after a drop the
+	// scan goes on from that pair, not from the first one.
 	for (size_t i = 0; i < segs.size(); i++)
-		for (size_t j = i + 1; j < segs.size(); j++)
-			if (badIntersection(segs[i], segs[j]))
+		for (size_t j = i + 1; j < segs.size();)
+		{
+			if (!badIntersection(segs[i], segs[j]))
 			{
-				// Keep the longer one; the shorter becomes its end points.
-				const auto len = [](const ISegment& s)
-				{
-					return std::hypot(
-					    double(s.high().x() - s.low().x()),
-					    double(s.high().y() - s.low().y()));
-				};
-				const size_t drop = len(segs[i]) < len(segs[j]) ? i : j;
-				points.push_back(segs[drop].low());
-				points.push_back(segs[drop].high());
-				segs.erase(segs.begin() + drop);
-				i = static_cast<size_t>(-1);  // restart: indices moved
-				break;
+				j++;
+				continue;
 			}
+			// Keep the longer one; the shorter becomes its end points.
+			const auto len = [](const ISegment& s)
+			{
+				return std::hypot(
+				    double(s.high().x() - s.low().x()),
+				    double(s.high().y() - s.low().y()));
+			};
+			const size_t drop = len(segs[i]) < len(segs[j]) ? i : j;
+			points.push_back(segs[drop].low());
+			points.push_back(segs[drop].high());
+			segs.erase(segs.begin() + drop);
+			if (drop == i)
+				j = i + 1;  // a new segs[i]: all its pairs are unchecked
+		}
 	// Isolated returns (clutter) thinned to one every point_spacing along
 	// the scan: denser points add Voronoi work, not obstacles.
 	TPoint2D lastKept(1e9, 1e9);
@@ -229,61 +328,85 @@ TLocalGvg computeLocalGvg(
 			points.push_back(toInt(p));
 			lastKept = p;
 		}
+	auto& segM = ws.segM;
+	segM.clear();
+	for (const auto& s : segs)
+		segM.emplace_back(toMetres(s.low()), toMetres(s.high()));
 	// Points must not lie on segments nor repeat.
 	std::sort(
 	    points.begin(), points.end(),
 	    [](const IPoint& a, const IPoint& b)
 	    { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
 	points.erase(std::unique(points.begin(), points.end()), points.end());
+	constexpr double kOnSegment = 0.005;  // [m]
+	constexpr int kBoxMargin = 10;  // [mm] > kOnSegment: farther is not on it
 	points.erase(
 	    std::remove_if(
 	        points.begin(), points.end(),
 	        [&](const IPoint& p)
 	        {
-		        for (const auto& s : segs)
+		        const TPoint2D pm = toMetres(p);
+		        for (size_t k = 0; k < segs.size(); k++)
+		        {
+			        const ISegment& s = segs[k];
+			        // Cheap integer rejection before the exact distance.
+			        if (p.x() + kBoxMargin <
+			                std::min(s.low().x(), s.high().x()) ||
+			            p.x() - kBoxMargin >
+			                std::max(s.low().x(), s.high().x()) ||
+			            p.y() + kBoxMargin <
+			                std::min(s.low().y(), s.high().y()) ||
+			            p.y() - kBoxMargin >
+			                std::max(s.low().y(), s.high().y()))
+				        continue;
 			        if (distancePointSegment(
-			                toMetres(p), toMetres(s.low()),
-			                toMetres(s.high())) < 0.005)
+			                pm, segM[k].first, segM[k].second) < kOnSegment)
 				        return true;
+		        }
 		        return false;
 	        }),
 	    points.end());
 	out.numSites = points.size() + segs.size();
 	if (out.numSites < 2)  // two walls already have a bisector
 		return out;
+	auto& pointM = ws.pointM;
+	pointM.clear();
+	for (const auto& p : points)
+		pointM.push_back(toMetres(p));
 
-	bp::voronoi_diagram<double> vd;
-	bp::construct_voronoi(
-	    points.begin(), points.end(), segs.begin(), segs.end(), &vd);
+	// What construct_voronoi() does, with the builder and diagram of the
+	// workspace.
+	auto& vd = ws.vd;
+	ws.builder.clear();
+	vd.clear();
+	bp::insert(points.begin(), points.end(), &ws.builder);
+	bp::insert(segs.begin(), segs.end(), &ws.builder);
+	ws.builder.construct(&vd);
 
-	// Distance from q to the site of a cell.
-	auto sitePoint = [&](const bp::voronoi_cell<double>& c) -> IPoint
+	// The site of a cell.
+	auto siteOf = [&](const bp::voronoi_cell<double>& c)
 	{
 		const size_t i = c.source_index();
 		if (c.source_category() == bp::SOURCE_CATEGORY_SINGLE_POINT)
-			return points[i];
-		const auto& s = segs[i - points.size()];
-		return c.source_category() == bp::SOURCE_CATEGORY_SEGMENT_START_POINT
-		           ? s.low()
-		           : s.high();
-	};
-	auto siteDistance =
-	    [&](const bp::voronoi_cell<double>& c, const TPoint2D& q)
-	{
-		if (c.contains_point())
-		{
-			const TPoint2D d = q - toMetres(sitePoint(c));
-			return std::sqrt(d.x * d.x + d.y * d.y);
-		}
-		const auto& s = segs[c.source_index() - points.size()];
-		return distancePointSegment(q, toMetres(s.low()), toMetres(s.high()));
+			return TSite{pointM[i], pointM[i], true};
+		const auto& s = segM[i - points.size()];
+		if (!c.contains_point())
+			return TSite{s.first, s.second, false};
+		const TPoint2D& p =
+		    c.source_category() == bp::SOURCE_CATEGORY_SEGMENT_START_POINT
+		        ? s.first
+		        : s.second;
+		return TSite{p, p, true};
 	};
 	const TVisibility visible{scan, o.visibility_margin, o.max_range};
 
 	// 2. Graph of the kept GVG: accepted vertices + cut leaves.
-	TGraph g;
-	std::vector<int> vertexNode(vd.num_vertices(), -1);
-	std::vector<double> vertexClearance(vd.num_vertices(), 0);
+	TGraph& g = ws.g;
+	g.clear();
+	auto& vertexNode = ws.vertexNode;
+	auto& vertexClearance = ws.vertexClearance;
+	vertexNode.assign(vd.num_vertices(), -1);
+	vertexClearance.assign(vd.num_vertices(), 0);
 	{
 		size_t k = 0;
 		for (auto it = vd.vertices().begin(); it != vd.vertices().end();
@@ -291,7 +414,7 @@ TLocalGvg computeLocalGvg(
 		{
 			it->color(k);
 			const TPoint2D p = toMetres(it->x(), it->y());
-			const double c = siteDistance(*it->incident_edge()->cell(), p);
+			const double c = siteOf(*it->incident_edge()->cell()).distance(p);
 			vertexClearance[k] = c;
 			if (c >= o.min_clearance && visible(p))
 				vertexNode[k] = g.addNode({p, c, false, false});
@@ -314,6 +437,8 @@ TLocalGvg computeLocalGvg(
 			s0 = 0;
 		if (n1 >= 0)
 			s1 = 1;
+		const TSite siteA = siteOf(*e.cell()),
+		            siteB = siteOf(*e.twin()->cell());
 		const double L = cu.approxLength(s0, s1);
 		const int steps = std::max(1, static_cast<int>(std::ceil(L / kStep)));
 		int runStart = -1;  // node at the start of the current run
@@ -323,15 +448,16 @@ TLocalGvg computeLocalGvg(
 		for (int i = 0; i <= steps; i++)
 		{
 			const TPoint2D q = cu.at(s0 + (s1 - s0) * double(i) / steps);
-			const double c = std::min(
-			    siteDistance(*e.cell(), q), siteDistance(*e.twin()->cell(), q));
-			// Visibility only matters where the clearance is enough.
-			const bool vis = c >= o.min_clearance && visible(q);
+			const double c = std::min(siteA.distance(q), siteB.distance(q));
+			// An accepted vertex is kept whatever its sample: no visibility
+			// test there. Elsewhere visibility only matters where the
+			// clearance is enough.
+			const bool atNode = (i == 0 && n0 >= 0) || (i == steps && n1 >= 0);
+			const bool vis = !atNode && c >= o.min_clearance && visible(q);
 			const bool firstFails = i == 0 && !(n0 >= 0 || vis);
 			if (singleRun && firstFails)
 				return;
-			const bool ok = (i == 0 && n0 >= 0) || (i == steps && n1 >= 0) ||
-			                (vis && c >= o.min_clearance);
+			const bool ok = atNode || (vis && c >= o.min_clearance);
 			if (ok && runStart < 0)
 			{
 				runStart =
@@ -390,10 +516,8 @@ TLocalGvg computeLocalGvg(
 				    e.cell()->contains_point() ? *e.cell() : *e.twin()->cell();
 				const auto& sc =
 				    e.cell()->contains_point() ? *e.twin()->cell() : *e.cell();
-				const auto& s = segs[sc.source_index() - points.size()];
-				cu.setParabola(
-				    toMetres(sitePoint(pc)), toMetres(s.low()),
-				    toMetres(s.high()));
+				const TSite focus = siteOf(pc), directrix = siteOf(sc);
+				cu.setParabola(focus.a, directrix.a, directrix.b);
 			}
 			addPiece(
 			    cu, vertexNode[v0->color()], vertexNode[v1->color()], e, false);
@@ -405,8 +529,8 @@ TLocalGvg computeLocalGvg(
 			continue;
 		if (!e.cell()->contains_point() || !e.twin()->cell()->contains_point())
 			continue;
-		const TPoint2D p1 = toMetres(sitePoint(*e.cell()));
-		const TPoint2D p2 = toMetres(sitePoint(*e.twin()->cell()));
+		const TPoint2D p1 = siteOf(*e.cell()).a;
+		const TPoint2D p2 = siteOf(*e.twin()->cell()).a;
 		TPoint2D d(p1.y - p2.y, p2.x - p1.x);  // Boost's orientation rule
 		if (!v0)
 			d = d * -1.0;
@@ -420,68 +544,80 @@ TLocalGvg computeLocalGvg(
 		    ray, vertexNode[v->color()], -1, e,
 		    true);  // beyond the sites' hull: one run at most
 	}
+	g.buildAdjacency();
 
 	// 3. Prune closed short spurs, repeatedly.
-	auto chainFrom = [&](int n, int e, double& len, int& endNode)
+	// Follows degree-2 nodes from n through edge e: the length and end node
+	// of the chain, its edges appended to `chain` if given.
+	auto chainFrom =
+	    [&](int n, int e, double& len, int& endNode, std::vector<int>* chain)
 	{
-		// Follows degree-2 nodes from n through edge e; returns the edges.
-		std::vector<int> chain;
 		int cur = n, ce = e;
 		len = 0;
-		while (true)
+		for (size_t count = 1;; count++)
 		{
-			chain.push_back(ce);
+			if (chain)
+				chain->push_back(ce);
 			len += g.edges[ce].length;
 			const int nx = g.other(ce, cur);
-			if (g.degree(nx) != 2 || chain.size() > g.edges.size())
+			if (g.degree(nx) != 2 || count > g.edges.size())
 			{
 				endNode = nx;
 				break;
 			}
 			int next = -1;
-			for (int e2 : g.adj[nx])
+			for (int e2 : g.adj(nx))
 				if (g.edges[e2].alive && e2 != ce)
 					next = e2;
 			cur = nx;
 			ce = next;
 		}
-		return chain;
 	};
 	// A spur runs into a corner: its clearance falls quickly (a 90 deg corner
 	// loses 1/sqrt(2) m of clearance per metre), unlike a real branch.
+	auto& prune = ws.prune;
 	for (int iter = 0; iter < 8; iter++)
 	{
-		std::vector<int> prune;
+		prune.clear();
 		for (size_t n = 0; n < g.nodes.size(); n++)
 		{
 			if (g.degree(static_cast<int>(n)) != 1 || g.nodes[n].open)
 				continue;
 			int e = -1;
-			for (int e2 : g.adj[n])
+			for (int e2 : g.adj(static_cast<int>(n)))
 				if (g.edges[e2].alive)
 					e = e2;
 			double len;
 			int end;
-			auto chain = chainFrom(static_cast<int>(n), e, len, end);
-			if (g.degree(end) < 3)
-				continue;
-			const double drop = g.nodes[end].clearance - g.nodes[n].clearance;
-			if (len < o.spur_length || len < o.spur_clearance_ratio * drop)
-				prune.insert(prune.end(), chain.begin(), chain.end());
+			const size_t chainStart = prune.size();
+			chainFrom(static_cast<int>(n), e, len, end, &prune);
+			bool spur = false;
+			if (g.degree(end) >= 3)
+			{
+				const double drop =
+				    g.nodes[end].clearance - g.nodes[n].clearance;
+				spur =
+				    len < o.spur_length || len < o.spur_clearance_ratio * drop;
+			}
+			if (!spur)
+				prune.resize(chainStart);
 		}
 		if (prune.empty())
 			break;
 		for (int c : prune)
-			g.edges[c].alive = false;
+			g.kill(c);
 	}
 
 	// 4. Meet-points: degree >= 3, merged across short chains.
-	std::vector<int> junctions;
+	auto& junctions = ws.junctions;
+	junctions.clear();
 	for (size_t n = 0; n < g.nodes.size(); n++)
 		if (g.degree(static_cast<int>(n)) >= 3)
 			junctions.push_back(static_cast<int>(n));
-	std::vector<int> group(g.nodes.size(), -1);
-	std::vector<int> parent(junctions.size());
+	auto& group = ws.group;
+	auto& parent = ws.parent;
+	group.assign(g.nodes.size(), -1);
+	parent.resize(junctions.size());
 	std::iota(parent.begin(), parent.end(), 0);
 	auto find = [&](int i)
 	{
@@ -492,17 +628,23 @@ TLocalGvg computeLocalGvg(
 	for (size_t i = 0; i < junctions.size(); i++)
 		group[junctions[i]] = static_cast<int>(i);
 	for (size_t i = 0; i < junctions.size(); i++)
-		for (int e : g.adj[junctions[i]])
+		for (int e : g.adj(junctions[i]))
 		{
 			if (!g.edges[e].alive)
 				continue;
 			double len;
 			int end;
-			chainFrom(junctions[i], e, len, end);
+			chainFrom(junctions[i], e, len, end, nullptr);
 			if (group[end] >= 0 && len < o.merge_distance)
 				parent[find(static_cast<int>(i))] = find(group[end]);
 		}
-	std::vector<std::vector<int>> groups(junctions.size());
+	// Members of each union-find root, in junction order (inner vectors
+	// keep their capacity from call to call).
+	auto& groups = ws.groups;
+	if (groups.size() < junctions.size())
+		groups.resize(junctions.size());
+	for (size_t i = 0; i < junctions.size(); i++)
+		groups[i].clear();
 	for (size_t i = 0; i < junctions.size(); i++)
 		groups[find(static_cast<int>(i))].push_back(junctions[i]);
 
@@ -518,7 +660,7 @@ TLocalGvg computeLocalGvg(
 			if (acc >= dist || g.degree(nx) != 2)
 				return g.nodes[nx].p;
 			int next = -1;
-			for (int e2 : g.adj[nx])
+			for (int e2 : g.adj(nx))
 				if (g.edges[e2].alive && e2 != ce)
 					next = e2;
 			cur = nx;
@@ -526,8 +668,9 @@ TLocalGvg computeLocalGvg(
 		}
 		return g.nodes[cur].p;
 	};
-	for (const auto& grp : groups)
+	for (size_t k = 0; k < junctions.size(); k++)
 	{
+		const auto& grp = groups[k];
 		if (grp.empty())
 			continue;
 		TLocalMeetPoint mp;
@@ -539,13 +682,13 @@ TLocalGvg computeLocalGvg(
 		mp.clearance = g.nodes[best].clearance;
 		const int gid = find(group[grp[0]]);
 		for (int n : grp)
-			for (int e : g.adj[n])
+			for (int e : g.adj(n))
 			{
 				if (!g.edges[e].alive)
 					continue;
 				double len;
 				int end;
-				chainFrom(n, e, len, end);
+				chainFrom(n, e, len, end, nullptr);
 				if (group[end] >= 0 && find(group[end]) == gid &&
 				    len < o.merge_distance)
 					continue;  // internal to the merged meet-point
@@ -570,12 +713,12 @@ TLocalGvg computeLocalGvg(
 		    g.nodes[n].clearance >= o.dead_end_clearance)
 		{
 			int e = -1;
-			for (int e2 : g.adj[n])
+			for (int e2 : g.adj(static_cast<int>(n)))
 				if (g.edges[e2].alive)
 					e = e2;
 			double len;
 			int end;
-			chainFrom(static_cast<int>(n), e, len, end);
+			chainFrom(static_cast<int>(n), e, len, end, nullptr);
 			// A short fragment on its own whose end was made by a cut (a run
 			// of one or two samples between cuts) is no corridor end; a
 			// Voronoi vertex is, even with the rest of the corridor out of
@@ -593,6 +736,9 @@ TLocalGvg computeLocalGvg(
 			de.exitOpen.push_back(open);
 			out.deadEnds.push_back(de);
 		}
+	out.edges.reserve(std::count_if(
+	    g.edges.begin(), g.edges.end(),
+	    [](const TGraph::TEdge& e) { return e.alive; }));
 	for (const auto& e : g.edges)
 		if (e.alive)
 			out.edges.emplace_back(g.nodes[e.a].p, g.nodes[e.b].p);

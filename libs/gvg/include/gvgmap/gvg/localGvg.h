@@ -15,8 +15,10 @@
  *     degree-3 vertices unless perfectly symmetric);
  *  4. each meet-point gets the bearings of its branches (its exits), and
  *     closed leaves with a large clearance are dead ends.
- * Costs 200-330 us for a real 361-beam scan (20-40 sites): Boost falls back
- * to exact arithmetic on collinear wall pieces. See README, Performance. */
+ * Costs 130-300 us for a real 361-beam scan (20-40 sites), ~80% of it in
+ * Boost's construction: it falls back to exact arithmetic on collinear wall
+ * pieces (on every point-segment-segment circle event of the SENA and
+ * Freiburg 079 logs). See README, Performance. */
 #pragma once
 
 #include <gvgmap/laser/segmentation.h>
