@@ -143,7 +143,11 @@ const double kNewExitAngle = mrpt::DEG2RAD(55.0);
 const double kOtherExitAngle = mrpt::DEG2RAD(30.0);
 
 constexpr size_t kNotFound = static_cast<size_t>(-1);
-constexpr double kObstacleMemory = 1.0;  // [s] of near returns for safety
+// Near returns for the safety layer: kept within this distance [m], one
+// per cell of this size [m].
+constexpr double kObstacleMemory = 2.0;
+constexpr double kObstacleCell = 0.03;
+constexpr double kPathLost = 1.0;  // [m] from a known edge's path: left it
 
 /** Index of the first path point outside the circle (centre, radius),
  * searching forwards from `from`, or backwards from the end; npos if none.
@@ -656,13 +660,22 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 			    std::abs(wrapToPi(left - prev.exits[m_prevExit].bearing)) >
 			        kOtherExitAngle)
 			{
+				// Twice, and the exit is given up: the robot cannot take it
+				// (it would go round forever).
+				// It stays unexplored in the map (the run is not complete).
+				const bool giveUp =
+				    ++m_exitFailures[{m_prevNode, m_prevExit}] >= 2;
+				if (giveUp)
+					m_avoidExits.insert(
+					    {static_cast<uint32_t>(m_prevNode), m_prevExit});
 				if (prev.exits[m_prevExit].edge < 0)
 					prev.exits[m_prevExit].explored = false;
 				prev.exits[actual].explored = true;
 				if (logger)
 					logger(
 					    "left node " + std::to_string(m_prevNode) +
-					    " by another exit than chosen");
+					    " by another exit than chosen" +
+					    (giveUp ? " twice: exit given up" : ""));
 				m_prevExit = actual;
 			}
 		}
@@ -750,7 +763,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		node.exits[in].explored = true;
 	}
 	// Next: an unexplored exit here, or the nearest node with one.
-	const auto plan = planNextExit(m_graph, id, m_avoidEdges);
+	const auto plan = planNextExit(m_graph, id, m_avoidEdges, m_avoidExits);
 	if (logger)
 	{
 		std::string ex;
@@ -779,6 +792,51 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	leaveThrough(id, out);
 	m_plannedEdge =
 	    plan->edges.empty() ? -1 : static_cast<int>(plan->edges.front());
+	// A known edge is driven along its recorded path (the GVG alone may
+	// lead elsewhere at a junction the robot never recognised).
+	m_travelPath.clear();
+	m_travelIndex = 0;
+	if (m_plannedEdge >= 0)
+	{
+		const auto& e = m_graph.edges[m_plannedEdge];
+		const auto& f = m_graph.nodes[e.from].pose;
+		const double c = std::cos(f.phi), s = std::sin(f.phi);
+		for (const auto& q : e.polyline)
+			m_travelPath.emplace_back(
+			    f.x + c * q.x - s * q.y, f.y + s * q.x + c * q.y);
+		if (e.from != id)
+			std::reverse(m_travelPath.begin(), m_travelPath.end());
+	}
+}
+
+std::optional<TPoint2D> CGvgExplorer::travelTarget(const TPose2D& pose)
+{
+	// The path point `lookahead` beyond the nearest one (searched forwards:
+	// the path may pass here twice); none near: the robot has left it.
+	const TPoint2D here(pose.x, pose.y);
+	double best = std::numeric_limits<double>::infinity();
+	size_t k = m_travelIndex;
+	for (size_t i = m_travelIndex;
+	     i < m_travelPath.size() && i < m_travelIndex + 200; i++)
+		if ((m_travelPath[i] - here).norm() < best)
+		{
+			best = (m_travelPath[i] - here).norm();
+			k = i;
+		}
+	m_travelIndex = k;
+	double ahead = 0;
+	size_t j = k;
+	while (j + 1 < m_travelPath.size() && ahead < m_opts.lookahead)
+	{
+		ahead += (m_travelPath[j + 1] - m_travelPath[j]).norm();
+		j++;
+	}
+	if (best > kPathLost || ahead < 0.1)
+	{
+		m_travelPath.clear();  // off it, or at its end: the GVG again
+		return std::nullopt;
+	}
+	return m_travelPath[j];
 }
 
 double safeSpeed(
@@ -808,11 +866,12 @@ double safeSpeed(
 void CGvgExplorer::rememberObstacles(
     const mrpt::obs::CObservation2DRangeScan& scan, const TPose2D& odometry)
 {
-	// Near returns of the last second, odometry frame: the laser sees only
-	// ahead, and an arc also sweeps beside the robot.
+	// Near returns kept while the robot stays near them (odometry frame, one
+	// per cell): the laser sees only ahead, an arc also sweeps beside the
+	// robot, and a robot creeping or turning on the spot has long left the
+	// scans that saw what is now beside it.
 	const auto sp = mrpt::poses::CPose2D(scan.sensorPose);
 	const mrpt::poses::CPose2D robot(odometry);
-	auto& pts = m_recentObstacles.emplace_back(m_time, std::vector<TPoint2D>());
 	const size_t n = scan.getScanSize();
 	const double step = n > 1 ? scan.aperture / (n - 1) : 0;
 	for (size_t i = 0; i < n; i++)
@@ -828,11 +887,17 @@ void CGvgExplorer::rememberObstacles(
 		sp.composePoint(r * std::cos(a), r * std::sin(a), x, y);
 		TPoint2D p;
 		robot.composePoint(x, y, p.x, p.y);
-		pts.second.push_back(p);
+		const auto key = std::make_pair(
+		    static_cast<long>(std::floor(p.x / kObstacleCell)),
+		    static_cast<long>(std::floor(p.y / kObstacleCell)));
+		m_nearObstacles.emplace(key, p);
 	}
-	while (!m_recentObstacles.empty() &&
-	       m_recentObstacles.front().first < m_time - kObstacleMemory)
-		m_recentObstacles.pop_front();
+	for (auto it = m_nearObstacles.begin(); it != m_nearObstacles.end();)
+		if (std::hypot(it->second.x - odometry.x, it->second.y - odometry.y) >
+		    kObstacleMemory)
+			it = m_nearObstacles.erase(it);
+		else
+			++it;
 }
 
 void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
@@ -846,13 +911,13 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		return;
 	const mrpt::poses::CPose2D robot(in.odometry);
 	std::vector<TPoint2D> near;
-	for (const auto& [t, pts] : m_recentObstacles)
-		for (const auto& p : pts)
-		{
-			TPoint2D q;
-			robot.inverseComposePoint(p.x, p.y, q.x, q.y);
-			near.push_back(q);
-		}
+	near.reserve(m_nearObstacles.size());
+	for (const auto& [cell, p] : m_nearObstacles)
+	{
+		TPoint2D q;
+		robot.inverseComposePoint(p.x, p.y, q.x, q.y);
+		near.push_back(q);
+	}
 	const double safe = safeSpeed(near, v, w, m_opts.robot_radius);
 	const double dt = m_lastStepTime ? in.time - *m_lastStepTime : 0;
 	m_lastStepTime = in.time;
@@ -1159,6 +1224,19 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		else
 		{
 			steerTowards(u1 * -1.0, m_opts, v, w);
+			return;
+		}
+	}
+	if (m_mode == "follow" && !m_travelPath.empty())
+	{
+		if (const auto t = travelTarget(pose))
+		{
+			m_lastTarget = *t;
+			steerTowards(toRobot(*t), m_opts, v, w);
+			if (nearestObstacle < m_opts.safety_distance)
+				v *= std::max(
+				    0.0,
+				    (nearestObstacle - 0.2) / (m_opts.safety_distance - 0.2));
 			return;
 		}
 	}

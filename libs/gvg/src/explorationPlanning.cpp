@@ -60,7 +60,8 @@ int exitOfEdge(const TGvgGraph& g, uint32_t node, uint32_t edge)
 }
 
 std::optional<TExplorationPlan> planNextExit(
-    const TGvgGraph& g, uint32_t start, const std::set<uint32_t>& avoidEdges)
+    const TGvgGraph& g, uint32_t start, const std::set<uint32_t>& avoidEdges,
+    const std::set<std::pair<uint32_t, int>>& avoidExits)
 {
 	const size_t N = g.nodes.size();
 	if (start >= N)
@@ -91,7 +92,8 @@ std::optional<TExplorationPlan> planNextExit(
 			continue;
 		const auto& node = g.nodes[u];
 		for (size_t k = 0; k < node.exits.size(); k++)
-			if (!node.exits[k].explored)
+			if (!node.exits[k].explored &&
+			    !avoidExits.count({u, static_cast<int>(k)}))
 			{
 				// The nearest node with an unexplored exit: Dijkstra pops
 				// nodes by distance, so the first one found is it.

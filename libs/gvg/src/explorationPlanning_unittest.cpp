@@ -66,6 +66,14 @@ TEST(explorationPlanning, nextExitIsTheNearestByPathLength)
 	EXPECT_EQ(p->path[0], (std::pair<uint32_t, int>(1, 1)));  // leave 1 east
 	EXPECT_EQ(p->path[1], (std::pair<uint32_t, int>(2, 1)));  // then 2 east
 
+	// Node 3's exit given up (the robot failed to take it): node 0's.
+	p = planNextExit(g, 1, {}, {{3u, 1}});
+	ASSERT_TRUE(p);
+	EXPECT_EQ(p->goal, 0u);
+	EXPECT_DOUBLE_EQ(p->length, 5.0);
+	// ... and the edge 0-1 given up too: nothing reachable.
+	EXPECT_FALSE(planNextExit(g, 1, {0u}, {{3u, 1}}));
+
 	// An unexplored exit here: no travel.
 	p = planNextExit(g, 0);
 	ASSERT_TRUE(p);

@@ -23,6 +23,9 @@ void TWallHeadingOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(min_matched_length, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(map_radius, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_correction_deg, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(wall_sigma_deg, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(odometry_rotation_noise, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(odometry_heading_noise_deg, double, c, s);
 	ASSERT_GT_(check_distance, 0.0);
 	ASSERT_GT_(check_deg, 0.0);
 	ASSERT_GT_(max_angle_deg, 0.0);
@@ -50,6 +53,14 @@ void TWallHeadingOptions::saveToConfigFile(
 	    map_radius, "[m] walls farther from the robot are forgotten");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    max_correction_deg, "[deg] larger corrections at a check are rejected");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    wall_sigma_deg, "[deg] error of a wall direction beyond its fit");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    odometry_rotation_noise,
+	    "[rad/rad] odometry heading error per rotation (1 sigma)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    odometry_heading_noise_deg,
+	    "[deg/m] odometry heading error per metre (1 sigma)");
 }
 
 namespace
@@ -79,7 +90,8 @@ TLineSegment transformed(const TLineSegment& s, const CPose2D& p)
 std::vector<int> pairWalls(
     const std::vector<TLineSegment>& mapWalls,
     const std::vector<TLineSegment>& walls, const CPose2D& pose,
-    const TWallHeadingOptions& o, std::optional<double>& heading)
+    const TWallHeadingOptions& o, std::optional<double>& heading,
+    double* variance)
 {
 	heading.reset();
 	std::vector<int> pairs(walls.size(), -1);
@@ -123,6 +135,8 @@ std::vector<int> pairWalls(
 		if (matched < o.min_matched_length)
 			return pairs;
 		delta += sum / weight;
+		if (variance)
+			*variance = 1.0 / weight;
 	}
 	if (std::abs(delta) > mrpt::DEG2RAD(o.max_correction_deg))
 		return pairs;  // more than the odometry can drift between checks
@@ -140,7 +154,14 @@ mrpt::math::TPose2D CWallHeading::update(
 	if (!m_lastOdometry)
 		m_pose = odo;
 	else
-		m_pose = m_pose + (odo - *m_lastOdometry);
+	{
+		const CPose2D inc = odo - *m_lastOdometry;
+		m_pose = m_pose + inc;
+		m_variance += std::pow(
+		    m_opts.odometry_rotation_noise * std::abs(inc.phi()) +
+		        mrpt::DEG2RAD(m_opts.odometry_heading_noise_deg) * inc.norm(),
+		    2);
+	}
 	m_lastOdometry = odo;
 	if (m_lastCheck)
 	{
@@ -157,10 +178,19 @@ mrpt::math::TPose2D CWallHeading::update(
 		if (s.length() >= m_opts.min_wall_length)
 			walls.push_back(s);
 	std::optional<double> d;
-	const auto pairs = pairWalls(m_map, walls, m_pose, m_opts, d);
-	if (d)
+	double measured = 0;
+	const auto pairs = pairWalls(m_map, walls, m_pose, m_opts, d, &measured);
+	// A Kalman update of the heading: the walls' direction (the fits'
+	// variance, plus a floor for what the fits do not see: ragged walls,
+	// small pairing errors) against the odometry's drift since the last
+	// check; a correction beyond 3 sigma is a false pairing.
+	const double r =
+	    measured + std::pow(mrpt::DEG2RAD(m_opts.wall_sigma_deg), 2);
+	if (d && std::abs(*d) <= 3 * std::sqrt(m_variance + r))
 	{
-		m_pose = CPose2D(m_pose.x(), m_pose.y(), m_pose.phi() + *d);
+		const double k = m_variance / (m_variance + r);
+		m_pose = CPose2D(m_pose.x(), m_pose.y(), m_pose.phi() + k * *d);
+		m_variance *= 1 - k;
 		m_accepted++;
 	}
 	else if (!m_map.empty())

@@ -26,7 +26,6 @@
 #include <gvgmap/laser/segmentation.h>
 #include <mrpt/config/CLoadableOptions.h>
 
-#include <deque>
 #include <functional>
 #include <map>
 #include <optional>
@@ -173,8 +172,16 @@ private:
 	bool m_turning = false;
 	int m_prevNode = -1, m_prevExit = -1;
 	int m_plannedEdge = -1;  //!< known edge being travelled, -1 if none
+	/** Its recorded path (odometry frame), followed instead of the GVG */
+	std::vector<mrpt::math::TPoint2D> m_travelPath;
+	size_t m_travelIndex = 0;  //!< nearest path point so far
+	std::optional<mrpt::math::TPoint2D> travelTarget(
+	    const mrpt::math::TPose2D& pose);
 	std::map<int, int> m_edgeFailures;  //!< edge -> arrivals elsewhere
 	std::set<uint32_t> m_avoidEdges;    //!< given up by the planner
+	/** (node, exit) -> departures through another exit instead */
+	std::map<std::pair<int, int>, int> m_exitFailures;
+	std::set<std::pair<uint32_t, int>> m_avoidExits;  //!< given up
 	mrpt::math::TPoint2D m_lastNodePos;
 	double m_travelled = 0;  //!< since the last node [m]
 	double m_sinceFix = 0;   //!< [m] driven since the last re-localisation
@@ -190,9 +197,8 @@ private:
 	laser::TFilteredScan m_scan;  //!< the scan of m_gvg
 	std::vector<mrpt::math::TPose2D> m_path;
 	double m_blockedTime = 0;  //!< [s] forward motion refused by safeSpeed
-	/** Near returns of the last scans (time, odometry frame), for safeSpeed */
-	std::deque<std::pair<double, std::vector<mrpt::math::TPoint2D>>>
-	    m_recentObstacles;
+	/** Near returns (odometry frame) by cell, for safeSpeed */
+	std::map<std::pair<long, long>, mrpt::math::TPoint2D> m_nearObstacles;
 	void rememberObstacles(
 	    const mrpt::obs::CObservation2DRangeScan& scan,
 	    const mrpt::math::TPose2D& odometry);

@@ -23,7 +23,8 @@ int exitOfEdge(const TGvgGraph& g, uint32_t node, uint32_t edge);
  * it as a list of (node, exit to leave it through). Empty `path` with
  * `goal == start`: an exit of `start` itself is unexplored; nullopt: no
  * unexplored exit is reachable (exploration is complete). Edges in
- * `avoidEdges` are not travelled (the robot failed to follow them). */
+ * `avoidEdges` are not travelled (the robot failed to follow them), exits
+ * (node, exit) in `avoidExits` not chosen (it failed to take them). */
 struct TExplorationPlan
 {
 	uint32_t goal = 0;
@@ -34,6 +35,7 @@ struct TExplorationPlan
 };
 std::optional<TExplorationPlan> planNextExit(
     const TGvgGraph& g, uint32_t start,
-    const std::set<uint32_t>& avoidEdges = {});
+    const std::set<uint32_t>& avoidEdges = {},
+    const std::set<std::pair<uint32_t, int>>& avoidExits = {});
 
 }  // namespace gvgmap::gvg

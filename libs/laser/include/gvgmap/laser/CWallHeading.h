@@ -6,7 +6,8 @@
  * match and made turns in place worse than the odometry.
  * The long segments of the scan are paired with a small map of walls (odometry
  * frame, corrected) every check_distance or check_deg of motion; the
- * weighted mean direction difference of the pairs corrects the heading. Walls
+ * weighted mean direction difference of the pairs corrects the heading
+ * (a Kalman update against the odometry's drift since the last check). Walls
  * that pair with none join the map, walls the robot moved away from leave it:
  * the error adds up only where new walls come into view, not while the robot
  * turns on the spot or drives along known walls. The translation is kept from
@@ -38,6 +39,13 @@ struct TWallHeadingOptions : public mrpt::config::CLoadableOptions
 	/** [deg] a check's correction larger than this is rejected: more than
 	 * the odometry drifts over check_distance / check_deg (a false pair) */
 	double max_correction_deg = 1.0;
+	/** [deg] error of a wall direction beyond what its fit says (ragged
+	 * walls, imperfect pairs): the floor of the measurement noise */
+	double wall_sigma_deg = 0.1;
+	/** Odometry heading noise (1 sigma, the simulator's defaults): per
+	 * rotation [rad/rad] and per metre driven [deg/m] */
+	double odometry_rotation_noise = 0.03;
+	double odometry_heading_noise_deg = 0.57;
 
 	void loadFromConfigFile(
 	    const mrpt::config::CConfigFileBase& c,
@@ -53,11 +61,13 @@ struct TWallHeadingOptions : public mrpt::config::CLoadableOptions
  * along its extent), or -1. `heading` receives the correction of pose.phi
  * that best aligns the pairs (mean weighted by the inverse variances of
  * the walls' directions), nullopt when less than min_matched_length of
- * walls pair or when it exceeds max_correction_deg. */
+ * walls pair or when it exceeds max_correction_deg; `variance` its
+ * variance from the fits [rad^2]. */
 std::vector<int> pairWalls(
     const std::vector<TLineSegment>& mapWalls,
     const std::vector<TLineSegment>& walls, const mrpt::poses::CPose2D& pose,
-    const TWallHeadingOptions& o, std::optional<double>& heading);
+    const TWallHeadingOptions& o, std::optional<double>& heading,
+    double* variance = nullptr);
 
 class CWallHeading
 {
@@ -84,6 +94,7 @@ private:
 	TSegmentationOptions m_segmentation;
 	std::optional<mrpt::poses::CPose2D> m_lastOdometry, m_lastCheck;
 	mrpt::poses::CPose2D m_pose;      //!< corrected pose
+	double m_variance = 0;            //!< of its heading w.r.t. the map [rad^2]
 	std::vector<TLineSegment> m_map;  //!< walls, corrected odometry frame
 	size_t m_accepted = 0, m_rejected = 0;
 };
