@@ -148,6 +148,8 @@ constexpr size_t kNotFound = static_cast<size_t>(-1);
 constexpr double kObstacleMemory = 2.0;
 constexpr double kObstacleCell = 0.03;
 constexpr double kPathLost = 1.0;  // [m] from a known edge's path: left it
+// The local GVG's target this far from the path's direction: another branch.
+const double kTravelDeviation = mrpt::DEG2RAD(45.0);
 
 /** Index of the first path point outside the circle (centre, radius),
  * searching forwards from `from`, or backwards from the end; npos if none.
@@ -1039,6 +1041,11 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		const double d = m.position.norm();
 		if (d >= seenDist)
 			return;
+		// On a known edge the path goes on: no dead end before its end (a
+		// door niche beside it looks like one).
+		if (deadEnd && !m_travelPath.empty() &&
+		    (pw - m_travelPath.back()).norm() > m_opts.same_node_distance)
+			return;
 		TCandidate cand;
 		cand.position = pw;
 		cand.clearance = m.clearance;
@@ -1172,9 +1179,24 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 	std::vector<TPoint2D> stops;
 	if (m_candidate)
 		stops.push_back(toRobot(m_candidate->position));
+	// On a known edge, its recorded path picks the branch and the local GVG
+	// keeps the robot centred (the path is off by the odometry's drift,
+	// too much for a door).
+	std::optional<TPoint2D> travel;
+	if (m_mode == "follow" && !m_travelPath.empty())
+		travel = travelTarget(pose);
+	double heading = wrapToPi(m_heading - pose.phi);
+	if (travel)
+	{
+		const TPoint2D t = toRobot(*travel);
+		heading = std::atan2(t.y, t.x);
+	}
 	double offset = 0;
-	const auto target = gvgTarget(
-	    L, wrapToPi(m_heading - pose.phi), m_opts.lookahead, stops, &offset);
+	auto target = gvgTarget(L, heading, m_opts.lookahead, stops, &offset);
+	if (travel && target &&
+	    std::abs(wrapToPi(std::atan2(target->y, target->x) - heading)) >
+	        kTravelDeviation)
+		target = toRobot(*travel);  // the GVG goes elsewhere: the path
 	if (m_mode == "access")
 	{
 		// Gradient ascent on the distance to the nearest obstacle, over the
@@ -1227,19 +1249,8 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 			return;
 		}
 	}
-	if (m_mode == "follow" && !m_travelPath.empty())
-	{
-		if (const auto t = travelTarget(pose))
-		{
-			m_lastTarget = *t;
-			steerTowards(toRobot(*t), m_opts, v, w);
-			if (nearestObstacle < m_opts.safety_distance)
-				v *= std::max(
-				    0.0,
-				    (nearestObstacle - 0.2) / (m_opts.safety_distance - 0.2));
-			return;
-		}
-	}
+	if (!target && travel)
+		target = toRobot(*travel);
 	if (!target)
 	{
 		// The local GVG can vanish for a few scans (at the mouth of a
