@@ -24,6 +24,7 @@ void TWallHeadingOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(map_radius, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_correction_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(wall_sigma_deg, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(manhattan_tolerance_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(odometry_rotation_noise, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(odometry_heading_noise_deg, double, c, s);
 	ASSERT_GT_(check_distance, 0.0);
@@ -55,6 +56,9 @@ void TWallHeadingOptions::saveToConfigFile(
 	    max_correction_deg, "[deg] larger corrections at a check are rejected");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    wall_sigma_deg, "[deg] error of a wall direction beyond its fit");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    manhattan_tolerance_deg,
+	    "[deg] walls this near the building's axes give the heading (0: off)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    odometry_rotation_noise,
 	    "[rad/rad] odometry heading error per rotation (1 sigma)");
@@ -144,6 +148,28 @@ std::vector<int> pairWalls(
 	return pairs;
 }
 
+std::optional<std::pair<double, double>> axisHeading(
+    const std::vector<TLineSegment>& walls, const CPose2D& pose, double axis,
+    const TWallHeadingOptions& o)
+{
+	double sum = 0, weight = 0, length = 0;
+	for (const auto& w : walls)
+	{
+		// Direction modulo 90 deg from the axis.
+		const double rel = direction(w) + pose.phi() - axis;
+		const double off = rel - M_PI / 2 * std::round(rel / (M_PI / 2));
+		if (std::abs(off) > mrpt::DEG2RAD(o.manhattan_tolerance_deg))
+			continue;
+		const double wgt = 1.0 / (w.cov(0, 0) + kThetaFloor2);
+		sum -= wgt * off;
+		weight += wgt;
+		length += w.length();
+	}
+	if (length < o.min_matched_length)
+		return std::nullopt;
+	return std::make_pair(sum / weight, 1.0 / weight);
+}
+
 mrpt::math::TPose2D CWallHeading::update(
     const mrpt::obs::CObservation2DRangeScan& scan,
     const mrpt::math::TPose2D& odometry)
@@ -180,6 +206,30 @@ mrpt::math::TPose2D CWallHeading::update(
 	std::optional<double> d;
 	double measured = 0;
 	const auto pairs = pairWalls(m_map, walls, m_pose, m_opts, d, &measured);
+	if (m_opts.manhattan_tolerance_deg > 0)
+	{
+		// Walls along the building's axes give the heading absolutely (no
+		// error adds up): they win when there are enough of them.
+		if (!m_axis && !walls.empty())
+		{
+			// The walls' mean direction modulo 90 deg (angles times 4),
+			// weighed by their inverse variances.
+			double c4 = 0, s4 = 0;
+			for (const auto& w : walls)
+			{
+				const double a = 4 * (direction(w) + m_pose.phi());
+				const double wgt = 1.0 / (w.cov(0, 0) + kThetaFloor2);
+				c4 += wgt * std::cos(a);
+				s4 += wgt * std::sin(a);
+			}
+			m_axis = std::atan2(s4, c4) / 4;
+		}
+		if (const auto a = axisHeading(walls, m_pose, *m_axis, m_opts))
+		{
+			d = a->first;
+			measured = a->second;
+		}
+	}
 	// A Kalman update of the heading: the walls' direction (the fits'
 	// variance, plus a floor for what the fits do not see: ragged walls,
 	// small pairing errors) against the odometry's drift since the last

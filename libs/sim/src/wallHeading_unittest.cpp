@@ -70,12 +70,12 @@ TEST(CWallHeading, turnsInPlaceInAHall)
 	// Turning on the spot: the odometry's worst case (3 % of the rotation).
 	const auto e = drive("hallway", {6, 5, 0}, 0, 0.8, 60, "turns");
 	EXPECT_GT(e.odometry, 0.8);    // measured: 1.23 deg
-	EXPECT_LT(e.corrected, 0.25);  // measured: 0.11 deg
+	EXPECT_LT(e.corrected, 0.25);  // measured: 0.12 deg
 }
 
 TEST(CWallHeading, drivesAlongACorridor)
 {
 	const auto e = drive("straight", {1, 0, 0}, 0.5, 0, 30, "straight");
 	EXPECT_GT(e.odometry, 0.3);                // measured: 0.48 deg
-	EXPECT_LT(e.corrected, 0.5 * e.odometry);  // measured: 0.16 deg
+	EXPECT_LT(e.corrected, 0.5 * e.odometry);  // measured: 0.07 deg
 }

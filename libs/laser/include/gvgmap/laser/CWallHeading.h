@@ -42,6 +42,11 @@ struct TWallHeadingOptions : public mrpt::config::CLoadableOptions
 	/** [deg] error of a wall direction beyond what its fit says (ragged
 	 * walls, imperfect pairs): the floor of the measurement noise */
 	double wall_sigma_deg = 0.1;
+	/** [deg] Manhattan world: walls within this of the building's axes
+	 * (the first scan's mean wall direction modulo 90 deg) give the heading
+	 * directly, with no error adding up; 0 turns it off (buildings whose
+	 * walls are not at right angles) */
+	double manhattan_tolerance_deg = 3.0;
 	/** Odometry heading noise (1 sigma, the simulator's defaults): per
 	 * rotation [rad/rad] and per metre driven [deg/m] */
 	double odometry_rotation_noise = 0.03;
@@ -69,6 +74,14 @@ std::vector<int> pairWalls(
     const TWallHeadingOptions& o, std::optional<double>& heading,
     double* variance = nullptr);
 
+/** The heading correction of pose.phi that puts `walls` (robot frame)
+ * within manhattan_tolerance_deg of the axis `axis` (modulo 90 deg) exactly
+ * on it, with its variance [rad^2]; nullopt when less than
+ * min_matched_length of walls are near the axes. */
+std::optional<std::pair<double, double>> axisHeading(
+    const std::vector<TLineSegment>& walls, const mrpt::poses::CPose2D& pose,
+    double axis, const TWallHeadingOptions& o);
+
 class CWallHeading
 {
 public:
@@ -95,6 +108,7 @@ private:
 	std::optional<mrpt::poses::CPose2D> m_lastOdometry, m_lastCheck;
 	mrpt::poses::CPose2D m_pose;      //!< corrected pose
 	double m_variance = 0;            //!< of its heading w.r.t. the map [rad^2]
+	std::optional<double> m_axis;     //!< the building's axis (odometry frame)
 	std::vector<TLineSegment> m_map;  //!< walls, corrected odometry frame
 	size_t m_accepted = 0, m_rejected = 0;
 };
