@@ -147,7 +147,8 @@ constexpr size_t kNotFound = static_cast<size_t>(-1);
 // per cell of this size [m].
 constexpr double kObstacleMemory = 2.0;
 constexpr double kObstacleCell = 0.03;
-constexpr double kPathLost = 1.0;  // [m] from a known edge's path: left it
+constexpr double kNearReturn = 1.5;  // [m] from the sensor: kept
+constexpr double kPathLost = 1.0;    // [m] from a known edge's path: left it
 // The local GVG's target this far from the path's direction: another branch.
 const double kTravelDeviation = mrpt::DEG2RAD(45.0);
 
@@ -170,11 +171,6 @@ size_t firstOutside(
 double bearing(const TPoint2D& from, const TPoint2D& to)
 {
 	return std::atan2(to.y - from.y, to.x - from.x);
-}
-
-double wrapHalfPi(double a)  // direction of a line: modulo pi
-{
-	return a - M_PI * std::round(a / M_PI);
 }
 
 /** Type of a node from its exits, relative to the arrival heading. */
@@ -509,7 +505,7 @@ double CGvgExplorer::refineHeading(uint32_t node, double delta) const
 		double total = 0;
 		for (const auto& [a, la] : m_walls)
 			for (const auto& [b, lb] : it->second)
-				if (std::abs(wrapHalfPi(b - (a + d))) < kWallCoarse)
+				if (std::abs(laser::wrapHalfPi(b - (a + d))) < kWallCoarse)
 					total += std::min(la, lb);
 		return total;
 	};
@@ -536,7 +532,7 @@ double CGvgExplorer::refineHeading(uint32_t node, double delta) const
 			double best = kWallMatch, bestL = 0;
 			for (const auto& [b, lb] : it->second)
 			{
-				const double d = wrapHalfPi(b - (a + delta));
+				const double d = laser::wrapHalfPi(b - (a + delta));
 				if (std::abs(d) < std::abs(best))
 				{
 					best = d;
@@ -872,23 +868,14 @@ void CGvgExplorer::rememberObstacles(
 	// per cell): the laser sees only ahead, an arc also sweeps beside the
 	// robot, and a robot creeping or turning on the spot has long left the
 	// scans that saw what is now beside it.
-	const auto sp = mrpt::poses::CPose2D(scan.sensorPose);
 	const mrpt::poses::CPose2D robot(odometry);
-	const size_t n = scan.getScanSize();
-	const double step = n > 1 ? scan.aperture / (n - 1) : 0;
-	for (size_t i = 0; i < n; i++)
+	for (const auto& q : laser::filterScan(scan, m_opts.filter).points)
 	{
-		if (!scan.getScanRangeValidity(i))
+		if (std::hypot(q.x - scan.sensorPose.x(), q.y - scan.sensorPose.y()) >
+		    kNearReturn)
 			continue;
-		const double r = scan.getScanRange(i);
-		if (r > 1.5)
-			continue;
-		const double a =
-		    (scan.rightToLeft ? 1 : -1) * (-0.5 * scan.aperture + i * step);
-		double x, y;
-		sp.composePoint(r * std::cos(a), r * std::sin(a), x, y);
 		TPoint2D p;
-		robot.composePoint(x, y, p.x, p.y);
+		robot.composePoint(q.x, q.y, p.x, p.y);
 		const auto key = std::make_pair(
 		    static_cast<long>(std::floor(p.x / kObstacleCell)),
 		    static_cast<long>(std::floor(p.y / kObstacleCell)));
@@ -981,7 +968,8 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 			const TPoint2D d = sg.p1 - sg.p0;
 			if (d.norm() >= kMinWallLength)
 				m_walls.emplace_back(
-				    wrapHalfPi(std::atan2(d.y, d.x) + pose.phi), d.norm());
+				    laser::wrapHalfPi(std::atan2(d.y, d.x) + pose.phi),
+				    d.norm());
 		}
 	}
 	const laser::TFilteredScan& fs = m_scan;

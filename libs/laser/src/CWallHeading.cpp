@@ -69,10 +69,6 @@ void TWallHeadingOptions::saveToConfigFile(
 
 namespace
 {
-double wrapHalfPi(double a)  // direction of a line: modulo pi
-{
-	return a - M_PI * std::round(a / M_PI);
-}
 const double kThetaFloor2 = std::pow(mrpt::DEG2RAD(0.05), 2);
 
 // The fitted line's direction (the end points lie on it).

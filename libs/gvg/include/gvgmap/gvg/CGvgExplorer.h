@@ -125,9 +125,6 @@ public:
 	size_t remainingExits() const { return m_graph.countUnexploredExits(); }
 	/** Receives one line per decision (arrivals, plans), for --verbose. */
 	std::function<void(const std::string&)> logger;
-	/** The last odometry pose with its heading corrected by scan matching
-	 * (before re-localisation on known nodes). */
-	const mrpt::math::TPose2D& correctedOdometry() const { return m_odometry; }
 	/** Odometry poses of every step (the driven path). */
 	const std::vector<mrpt::math::TPose2D>& path() const { return m_path; }
 
@@ -221,7 +218,7 @@ private:
 	 * (back at a node of the graph, the robot knows where it is, and the
 	 * node's exits give its heading). */
 	mrpt::math::TPose2D m_correction{0, 0, 0};
-	/** The odometry with its heading drift removed by scan matching. */
+	/** The odometry with its heading drift removed with the walls. */
 	laser::CWallHeading m_headingCorrection;
 	mrpt::math::TPose2D m_odometry{0, 0, 0};
 };

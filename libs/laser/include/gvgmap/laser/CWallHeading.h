@@ -99,7 +99,6 @@ public:
 	    const mrpt::math::TPose2D& odometry);
 	size_t accepted() const { return m_accepted; }
 	size_t rejected() const { return m_rejected; }
-	size_t mapSize() const { return m_map.size(); }
 
 private:
 	TWallHeadingOptions m_opts;

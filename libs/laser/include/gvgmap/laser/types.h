@@ -3,6 +3,8 @@
  * unless stated otherwise. */
 #pragma once
 
+#include <cmath>
+
 #include <mrpt/math/CMatrixFixed.h>
 #include <mrpt/math/TPoint2D.h>
 
@@ -144,5 +146,11 @@ struct TScanFeatures
 	std::vector<TWallEvent> events;
 	std::vector<TMeetPointHypothesis> hypotheses;
 };
+
+/** The direction of a line, modulo pi, in [-pi/2, pi/2] [rad]. */
+inline double wrapHalfPi(double a)
+{
+	return a - M_PI * std::round(a / M_PI);
+}
 
 }  // namespace gvgmap::laser
