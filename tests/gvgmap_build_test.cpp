@@ -146,6 +146,39 @@ TEST_F(SenaBuild, mapJsonAndMapGvgmapAgreeWithTheReport)
 	}
 }
 
+TEST_F(SenaBuild, theHallIsOneOpenSpaceAroundTheCentralBlock)
+{
+	// SENA's corridors are a hall 8-10 m wide round a central block: every
+	// meet-point is open_space, and all share one open space with the block
+	// as a hole (outlines in map.gvgmap, map frame in map.json).
+	gvgmap::topo::CTopoMap map;
+	ASSERT_NO_THROW(map.loadFromFile(s_out + "/map.gvgmap"));
+	const auto g = map.toGraph();
+	ASSERT_EQ(g.openSpaces.size(), 1u);
+	const auto& os = g.openSpaces[0];
+	EXPECT_EQ(os.nodes.size(), g.nodes.size());
+	for (const auto& n : g.nodes)
+		EXPECT_EQ(n.openSpace, 0) << "node " << n.id;
+	EXPECT_GT(os.area, 700.0);  // measured: 835 m^2
+	EXPECT_LT(os.area, 950.0);
+	ASSERT_GE(os.holes.size(), 1u);
+	// The largest hole is the central block as seen from the hall
+	// (shoelace area of its outline).
+	double block = 0;
+	for (const auto& h : os.holes)
+	{
+		double a = 0;
+		for (size_t i = 0, j = h.size() - 1; i < h.size(); j = i++)
+			a += h[j].x * h[i].y - h[i].x * h[j].y;
+		block = std::max(block, std::abs(a) / 2);
+	}
+	EXPECT_GT(block, 80.0);  // measured: 118.7 m^2
+	EXPECT_LT(block, 160.0);
+	const std::string json = readText(s_out + "/map.json");
+	EXPECT_EQ(countOf(json, "\"open_space\": 0"), g.nodes.size());
+	EXPECT_EQ(countOf(json, "\"area_m2\""), 1u);
+}
+
 TEST_F(SenaBuild, mapGraphLoadsAsMrptPoseGraph)
 {
 	const std::string file = s_out + "/map.graph";

@@ -3,6 +3,7 @@
  * grid3x3), laser only, with the default sensor and odometry noise: complete,
  * no collision, the true GVG topology, every meet-point within 0.5 m. The other
  * worlds are not claimed (see README, Open points). */
+#include <algorithm>
 #include <cctype>
 #include <nlohmann/json.hpp>
 
@@ -25,7 +26,7 @@ std::string world(const std::string& name)
 }
 nlohmann::json explore(
     const std::string& name, const std::vector<std::string>& extra,
-    int expectCode = 0)
+    int expectCode = 0, std::string* outDir = nullptr)
 {
 	// One folder per run: ctest -j runs these tests in parallel.
 	std::string tag = fs::path(name).stem().string();
@@ -33,6 +34,8 @@ nlohmann::json explore(
 		for (char ch : a)
 			tag += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
 	const std::string dir = freshDir("explore_" + tag.substr(0, 120));
+	if (outDir)
+		*outDir = dir + "/out";
 	std::string cmd =
 	    shellQuote(exploreApp()) + " --quiet --no-camera --world " +
 	    shellQuote(world(name)) + " --out " + shellQuote(dir + "/out");
@@ -96,6 +99,42 @@ TEST(gvgmap_explore, nineLookAlikeCrossings)
 	expectPerfect(
 	    explore("grid3x3", {"--seed", "2", "--max-time", "900"}),
 	    "grid3x3 seed 2");
+}
+
+TEST(gvgmap_explore, hallwayIsRecordedAsOneOpenSpace)
+{
+	// The 12 x 10 m hall, [0,12]x[0,10], with three 2 m corridors: its
+	// extent is the seen free space where a 2 m disc fits, 120 m^2 minus
+	// the rounded corners (4 x 0.86 m^2).
+	std::string out;
+	const auto r = explore("hallway", {"--seed", "2"}, 0, &out);
+	expectPerfect(r, "hallway seed 2");
+	const auto m = nlohmann::json::parse(readText(out + "/map.json"));
+	ASSERT_EQ(m["open_spaces"].size(), 1u);
+	const auto& os = m["open_spaces"][0];
+	EXPECT_GT(os["area_m2"].get<double>(), 112.0);  // measured: 115.7
+	EXPECT_LT(os["area_m2"].get<double>(), 120.0);
+	EXPECT_TRUE(os["holes"].empty());
+	double minX = 1e9, maxX = -1e9, minY = 1e9, maxY = -1e9;
+	for (const auto& p : os["outline"])
+	{
+		minX = std::min(minX, p[0].get<double>());
+		maxX = std::max(maxX, p[0].get<double>());
+		minY = std::min(minY, p[1].get<double>());
+		maxY = std::max(maxY, p[1].get<double>());
+	}
+	EXPECT_NEAR(minX, 0.0, 0.3);
+	EXPECT_NEAR(minY, 0.0, 0.3);
+	EXPECT_NEAR(maxY, 10.0, 0.3);
+	EXPECT_NEAR(maxX, 12.0, 0.3);  // no corridor in it
+	// Its node: the one open_space meet-point, in the middle of the hall.
+	const auto id = os["nodes"][0].get<int>();
+	ASSERT_EQ(os["nodes"].size(), 1u);
+	const auto& n = m["nodes"][id];
+	EXPECT_EQ(n["type"], "open_space");
+	EXPECT_EQ(n["open_space"].get<int>(), 0);
+	EXPECT_NEAR(n["pose"]["x"].get<double>(), 6.0, 0.2);
+	EXPECT_NEAR(n["pose"]["y"].get<double>(), 5.0, 0.2);
 }
 
 TEST(gvgmap_explore, realBuildingMaps)

@@ -32,6 +32,7 @@ void TExplorerOptions::loadFromConfigFile(
 	segmentation.loadFromConfigFile(c, "segmentation");
 	localGvg.loadFromConfigFile(c, "local_gvg");
 	heading.loadFromConfigFile(c, "heading_correction");
+	openSpaces.loadFromConfigFile(c, "open_spaces");
 	MRPT_LOAD_CONFIG_VAR(max_v, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_w, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(lookahead, double, c, s);
@@ -65,6 +66,7 @@ void TExplorerOptions::saveToConfigFile(
 	segmentation.saveToConfigFile(c, "segmentation");
 	localGvg.saveToConfigFile(c, "local_gvg");
 	heading.saveToConfigFile(c, "heading_correction");
+	openSpaces.saveToConfigFile(c, "open_spaces");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_v, "[m/s] exploration speed");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_w, "[rad/s] turn rate limit");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(lookahead, "[m] pursuit point along the GVG");
@@ -340,8 +342,15 @@ std::optional<TPoint2D> gvgTarget(
 }
 
 CGvgExplorer::CGvgExplorer(const TExplorerOptions& o)
-    : m_opts(o), m_headingCorrection(o.heading)
+    : m_opts(o), m_headingCorrection(o.heading), m_openSpaces(o.openSpaces)
 {
+}
+
+TGvgGraph CGvgExplorer::graphWithOpenSpaces() const
+{
+	TGvgGraph g = m_graph;
+	m_openSpaces.recordOpenSpaces(g, m_opts.open_space_clearance);
+	return g;
 }
 
 uint32_t CGvgExplorer::addOrMatchNode(
@@ -945,6 +954,8 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 	}
 	m_path.push_back(pose);
 	m_edgePath.push_back({pose.x, pose.y});
+	if (in.scan)
+		m_openSpaces.insertScan(*in.scan, pose);
 	if (m_done || !in.scan)
 		return;
 

@@ -34,6 +34,7 @@ void TMapBuildOptions::loadFromConfigFile(
 	icp.loadFromConfigFile(c, "icp_odometry");
 	builder.loadFromConfigFile(c, "gvg_builder");
 	layout.loadFromConfigFile(c, "layout");
+	openSpaces.loadFromConfigFile(c, "open_spaces");
 	const std::string s = "output";
 	// MRPT 2.5.8 reads "key = // comment" as the comment: an empty value
 	// written with a comment must stay empty.
@@ -55,6 +56,7 @@ void TMapBuildOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
 	icp.saveToConfigFile(c, "icp_odometry");
 	builder.saveToConfigFile(c, "gvg_builder");
 	layout.saveToConfigFile(c, "layout");
+	openSpaces.saveToConfigFile(c, "open_spaces");
 	const std::string s = "output";
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    laser_label, "laser to map with (empty: first seen)");
@@ -166,6 +168,7 @@ TMapBuildResult CMapBuilderApp::run(
 	std::optional<CIcpOdometry> icp;  // made at the first scan: mode auto
 	CPose2D corrected;                // odometry corrected by scan matching
 	gvg::CGvgBuilder builder(options.builder);
+	gvg::COpenSpaceMapper openSpaces(options.openSpaces);
 	TScanResult sr;
 	CPose2D odo, odoAtLastScan;
 	bool haveScan = false;
@@ -233,6 +236,7 @@ TMapBuildResult CMapBuilderApp::run(
 			in.truth = it.truth;
 		builder.processScan(in);
 		laserUs.push_back(scanClock.Tac() * 1e6);
+		openSpaces.insertScan(*scan, corrected.asTPose());
 		haveScan = true;
 		odoAtLastScan = odo;
 		res.scans++;
@@ -313,6 +317,8 @@ TMapBuildResult CMapBuilderApp::run(
 
 	// Layout, then every scan placed through its anchor node.
 	res.graph = builder.graph();
+	openSpaces.recordOpenSpaces(
+	    res.graph, options.builder.open_space_clearance);
 	gvg::optimizeLayout(res.graph, options.layout);
 	res.revisits = builder.revisits();
 	res.rejectedHypotheses = builder.rejectedTracks();

@@ -133,7 +133,7 @@ TExploreResult runExploration(
 	res.interrupted = exploreInterruptRequested;
 	session.finish();
 
-	gvg::TGvgGraph graph = explorer.graph();
+	gvg::TGvgGraph graph = explorer.graphWithOpenSpaces();
 	// Loop closures spread the drift over the loops (map.json: mapPose).
 	gvg::optimizeLayout(graph);
 	res.remainingPaths = graph.countUnexploredExits();

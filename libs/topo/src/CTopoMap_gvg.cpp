@@ -1,11 +1,42 @@
 /* CTopoMap <-> gvg::TGvgGraph conversion. */
 #include <gvgmap/topo/CTopoMap.h>
+#include <mrpt/poses/CPose2D.h>
 
 #include <stdexcept>
 #include <string>
 
 namespace gvgmap::topo
 {
+namespace
+{
+// Polygons from the frame `from` into the frame `to` (odometry poses).
+std::vector<mrpt::math::TPoint2D> reframe(
+    const std::vector<mrpt::math::TPoint2D>& poly,
+    const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to)
+{
+	const mrpt::poses::CPose2D rel =
+	    mrpt::poses::CPose2D(from) - mrpt::poses::CPose2D(to);
+	std::vector<mrpt::math::TPoint2D> out(poly.size());
+	for (size_t i = 0; i < poly.size(); i++)
+		rel.composePoint(poly[i].x, poly[i].y, out[i].x, out[i].y);
+	return out;
+}
+
+CAnnotationOpenSpace::Ptr openSpaceAnnotation(
+    const gvg::TGvgGraph& g, const gvg::TMeetPoint& mp)
+{
+	const auto& os = g.openSpaces.at(mp.openSpace);
+	const auto& anchor = g.nodes.at(os.anchor).pose;
+	auto a = CAnnotationOpenSpace::Create();
+	a->openSpaceId = os.id;
+	a->area = os.area;
+	a->outline = reframe(os.outline, anchor, mp.pose);
+	for (const auto& h : os.holes)
+		a->holes.push_back(reframe(h, anchor, mp.pose));
+	return a;
+}
+}  // namespace
+
 CTopoMap CTopoMap::fromGraph(const gvg::TGvgGraph& g)
 {
 	CTopoMap m;
@@ -27,6 +58,8 @@ CTopoMap CTopoMap::fromGraph(const gvg::TGvgGraph& g)
 		a->truthPose = mp.truthPose;
 		a->hasTruth = mp.hasTruth;
 		n.setAnnotation(a);
+		if (mp.openSpace >= 0)
+			n.setAnnotation(openSpaceAnnotation(g, mp));
 		m.addNode(n);
 	}
 	for (const auto& e : g.edges)
@@ -72,6 +105,22 @@ gvg::TGvgGraph CTopoMap::toGraph() const
 		}
 		else
 			mp.pose = n.pose;
+		if (const auto a = n.getAnnotation<CAnnotationOpenSpace>(); a)
+		{
+			mp.openSpace = static_cast<int32_t>(a->openSpaceId);
+			if (g.openSpaces.size() <= a->openSpaceId)
+				g.openSpaces.resize(a->openSpaceId + 1);
+			auto& os = g.openSpaces[a->openSpaceId];
+			os.id = a->openSpaceId;
+			if (os.nodes.empty())  // the first node is the anchor
+			{
+				os.anchor = id;
+				os.area = a->area;
+				os.outline = a->outline;
+				os.holes = a->holes;
+			}
+			os.nodes.push_back(id);
+		}
 		g.nodes.push_back(std::move(mp));
 	}
 	expected = 0;

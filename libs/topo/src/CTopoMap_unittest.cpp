@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <gvgmap/topo/CTopoMap.h>
 #include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/poses/CPose2D.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <filesystem>
@@ -41,6 +42,52 @@ TEST(TopoMap, FromGraphToGraphRoundTrip)
 	EXPECT_TRUE(a2->getAnnotation<CAnnotationGvgPath>()->revisit);
 
 	expectGraphEq(m.toGraph(), g);
+}
+
+// An open space shared by nodes 0 and 2: its outline is kept on both in
+// their own frames and comes back in the anchor's frame.
+TEST(TopoMap, OpenSpaceRoundTrip)
+{
+	auto g = makeGraph();
+	gvgmap::gvg::TOpenSpace os;
+	os.id = 0;
+	os.anchor = 0;
+	os.nodes = {0, 2};
+	os.area = 42.5;
+	os.outline = {{-1, -1}, {6, -1}, {6, 5}, {-1, 5}};
+	os.holes = {{{1, 1}, {1, 2}, {2, 2}}};
+	g.openSpaces = {os};
+	g.nodes[0].openSpace = 0;
+	g.nodes[2].openSpace = 0;
+	const auto m = CTopoMap::fromGraph(g);
+	const auto a2 =
+	    m.node(2)->getAnnotation<gvgmap::topo::CAnnotationOpenSpace>();
+	ASSERT_TRUE(a2);
+	EXPECT_FALSE(
+	    m.node(1)->getAnnotation<gvgmap::topo::CAnnotationOpenSpace>());
+	// Node 2's copy, composed with node 2's pose, is the same polygon.
+	const mrpt::poses::CPose2D p0(g.nodes[0].pose), p2(g.nodes[2].pose);
+	for (size_t i = 0; i < os.outline.size(); i++)
+	{
+		double x0, y0, x2, y2;
+		p0.composePoint(os.outline[i].x, os.outline[i].y, x0, y0);
+		p2.composePoint(a2->outline[i].x, a2->outline[i].y, x2, y2);
+		EXPECT_NEAR(x0, x2, 1e-9);
+		EXPECT_NEAR(y0, y2, 1e-9);
+	}
+	const auto back = m.toGraph();
+	ASSERT_EQ(back.openSpaces.size(), 1u);
+	const auto& b = back.openSpaces[0];
+	EXPECT_EQ(b.nodes, os.nodes);
+	EXPECT_EQ(b.anchor, 0u);
+	EXPECT_EQ(b.area, 42.5);
+	ASSERT_EQ(b.outline.size(), 4u);
+	EXPECT_NEAR(b.outline[2].x, 6, 1e-9);
+	EXPECT_NEAR(b.outline[2].y, 5, 1e-9);
+	ASSERT_EQ(b.holes.size(), 1u);
+	EXPECT_EQ(back.nodes[0].openSpace, 0);
+	EXPECT_EQ(back.nodes[1].openSpace, -1);
+	EXPECT_EQ(back.nodes[2].openSpace, 0);
 }
 
 TEST(TopoMap, AddAndQuery)

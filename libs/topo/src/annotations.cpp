@@ -11,6 +11,8 @@ IMPLEMENTS_SERIALIZABLE(
     CAnnotationGvgPath, mrpt::serialization::CSerializable, gvgmap::topo)
 IMPLEMENTS_SERIALIZABLE(
     CAnnotationLocalScan, mrpt::serialization::CSerializable, gvgmap::topo)
+IMPLEMENTS_SERIALIZABLE(
+    CAnnotationOpenSpace, mrpt::serialization::CSerializable, gvgmap::topo)
 
 namespace gvgmap::topo
 {
@@ -134,6 +136,60 @@ void CAnnotationLocalScan::serializeFrom(
 			in >> xs >> ys;
 			ASSERT_EQUAL_(xs.size(), ys.size());
 			break;
+		default:
+			MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
+	}
+}
+
+// ---------------------------------------------------------------- OpenSpace
+namespace
+{
+void writePolygon(
+    mrpt::serialization::CArchive& out,
+    const std::vector<mrpt::math::TPoint2D>& poly)
+{
+	out << static_cast<uint32_t>(poly.size());
+	for (const auto& p : poly)
+		out << p.x << p.y;
+}
+
+std::vector<mrpt::math::TPoint2D> readPolygon(mrpt::serialization::CArchive& in)
+{
+	std::vector<mrpt::math::TPoint2D> poly(in.ReadAs<uint32_t>());
+	for (auto& p : poly)
+		in >> p.x >> p.y;
+	return poly;
+}
+}  // namespace
+
+uint8_t CAnnotationOpenSpace::serializeGetVersion() const
+{
+	return 0;
+}
+
+void CAnnotationOpenSpace::serializeTo(mrpt::serialization::CArchive& out) const
+{
+	out << openSpaceId << area;
+	writePolygon(out, outline);
+	out << static_cast<uint32_t>(holes.size());
+	for (const auto& h : holes)
+		writePolygon(out, h);
+}
+
+void CAnnotationOpenSpace::serializeFrom(
+    mrpt::serialization::CArchive& in, uint8_t version)
+{
+	switch (version)
+	{
+		case 0:
+		{
+			in >> openSpaceId >> area;
+			outline = readPolygon(in);
+			holes.resize(in.ReadAs<uint32_t>());
+			for (auto& h : holes)
+				h = readPolygon(in);
+		}
+		break;
 		default:
 			MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
 	}

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <gvgmap/topo/textIo.h>
+#include <mrpt/poses/CPose2D.h>
 #include "internal.h"
 
 namespace gvgmap::topo
@@ -110,7 +111,64 @@ void node(std::string& o, const gvg::TMeetPoint& n)
 		key(o, "truth");
 		pose(o, n.truthPose);
 	}
+	if (n.openSpace >= 0)
+	{
+		o += ", ";
+		key(o, "open_space");
+		num(o, n.openSpace);
+	}
 	o += "}";
+}
+
+// Polygon in the anchor's frame, written in the map frame.
+void polygon(
+    std::string& o, const std::vector<mrpt::math::TPoint2D>& poly,
+    const mrpt::poses::CPose2D& anchorInMap)
+{
+	o += "[";
+	for (size_t i = 0; i < poly.size(); i++)
+	{
+		double x, y;
+		anchorInMap.composePoint(poly[i].x, poly[i].y, x, y);
+		o += i ? ", [" : "[";
+		num(o, x);
+		o += ", ";
+		num(o, y);
+		o += "]";
+	}
+	o += "]";
+}
+
+void openSpace(
+    std::string& o, const gvg::TOpenSpace& s, const gvg::TGvgGraph& g)
+{
+	const mrpt::poses::CPose2D anchor(g.nodes.at(s.anchor).mapPose);
+	o += "{";
+	key(o, "id");
+	num(o, s.id);
+	o += ", ";
+	key(o, "nodes");
+	o += "[";
+	for (size_t i = 0; i < s.nodes.size(); i++)
+	{
+		o += i ? ", " : "";
+		num(o, s.nodes[i]);
+	}
+	o += "], ";
+	key(o, "area_m2");
+	num(o, s.area);
+	o += ", ";
+	key(o, "outline");
+	polygon(o, s.outline, anchor);
+	o += ", ";
+	key(o, "holes");
+	o += "[";
+	for (size_t i = 0; i < s.holes.size(); i++)
+	{
+		o += i ? ", " : "";
+		polygon(o, s.holes[i], anchor);
+	}
+	o += "]}";
 }
 
 void edge(std::string& o, const gvg::TGvgEdge& e)
@@ -188,7 +246,14 @@ std::string mapToJson(const gvg::TGvgGraph& g)
 		o += i ? ",\n    " : "\n    ";
 		edge(o, g.edges[i]);
 	}
-	o += g.edges.empty() ? "]\n}\n" : "\n  ]\n}\n";
+	o += g.edges.empty() ? "],\n  \"open_spaces\": ["
+	                     : "\n  ],\n  \"open_spaces\": [";
+	for (size_t i = 0; i < g.openSpaces.size(); i++)
+	{
+		o += i ? ",\n    " : "\n    ";
+		openSpace(o, g.openSpaces[i], g);
+	}
+	o += g.openSpaces.empty() ? "]\n}\n" : "\n  ]\n}\n";
 	return o;
 }
 

@@ -121,7 +121,7 @@ TEST(TopoJson, EscapingAndEmptyGraph)
 	const gvgmap::gvg::TGvgGraph empty;
 	EXPECT_EQ(
 	    gvgmap::topo::mapToJson(empty),
-	    "{\n  \"nodes\": [],\n  \"edges\": []\n}\n");
+	    "{\n  \"nodes\": [],\n  \"edges\": [],\n  \"open_spaces\": []\n}\n");
 	auto g = makeGraph();
 	g.edges[0].widthProfile.clear();
 	g.edges[0].relPose.cov(1, 1) = std::numeric_limits<double>::infinity();

@@ -15,6 +15,7 @@ void registerAllClasses()
 	registerClass(CLASS_ID(CAnnotationMeetPoint));
 	registerClass(CLASS_ID(CAnnotationGvgPath));
 	registerClass(CLASS_ID(CAnnotationLocalScan));
+	registerClass(CLASS_ID(CAnnotationOpenSpace));
 }
 }  // namespace gvgmap::topo
 

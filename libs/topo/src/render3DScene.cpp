@@ -133,6 +133,32 @@ std::shared_ptr<COpenGLScene> buildMap3DScene(const TMapRenderData& d)
 		scene->insert(l);
 	}
 
+	// Open spaces: outlines and holes on the floor
+	if (!d.graph.openSpaces.empty())
+	{
+		auto l = makeLines(
+		    "open_spaces", colorForType(laser::TMeetPointType::OpenSpace),
+		    2.0f);
+		for (const auto& s : d.graph.openSpaces)
+		{
+			std::vector<const std::vector<mrpt::math::TPoint2D>*> parts = {
+			    &s.outline};
+			for (const auto& h : s.holes)
+				parts.push_back(&h);
+			for (const auto* part : parts)
+			{
+				const auto poly = openSpacePolygonInMap(d.graph, s, *part);
+				for (size_t i = 0; i < poly.size(); i++)
+				{
+					const auto& a = poly[i];
+					const auto& b = poly[(i + 1) % poly.size()];
+					l->appendLine(a.x, a.y, kPathZ, b.x, b.y, kPathZ);
+				}
+			}
+		}
+		scene->insert(l);
+	}
+
 	// GVG edges (normal and revisit ones in two line sets)
 	{
 		auto normal = makeLines("gvg_edges", kEdgeColor, 3.0f);

@@ -437,6 +437,20 @@ std::vector<TPoint2D> edgePolylineInMap(
 	return out;
 }
 
+std::vector<TPoint2D> openSpacePolygonInMap(
+    const gvg::TGvgGraph& g, const gvg::TOpenSpace& s,
+    const std::vector<TPoint2D>& poly)
+{
+	const auto* a = g.node(s.anchor);
+	if (!a)
+		return {};
+	std::vector<TPoint2D> out;
+	out.reserve(poly.size());
+	for (const auto& p : poly)
+		out.push_back(a->mapPose.composePoint(p));
+	return out;
+}
+
 double exitBearingInMap(const gvg::TMeetPoint& n, const gvg::TExit& x)
 {
 	return mrpt::math::wrapToPi(x.bearing + n.mapPose.phi - n.pose.phi);
@@ -453,6 +467,9 @@ TMapBounds computeMapBounds(const TMapRenderData& d)
 	}
 	for (const auto& e : d.graph.edges)
 		for (const auto& p : edgePolylineInMap(d.graph, e))
+			b.add(p);
+	for (const auto& s : d.graph.openSpaces)
+		for (const auto& p : openSpacePolygonInMap(d.graph, s, s.outline))
 			b.add(p);
 	for (const auto& p : d.trajectory)
 		b.add(p.x, p.y);
@@ -553,6 +570,30 @@ cv::Mat renderMapImage(const TMapRenderData& d, const TPngOptions& o)
 		const int u = cvRound(q.x), v = cvRound(q.y);
 		if (u >= 0 && v >= 0 && u < m.width && v < m.height)
 			img.at<cv::Vec3b>(v, u) = cv::Vec3b(175, 175, 175);
+	}
+
+	// 1b) open spaces: filled (holes cut out), blended 30 %, outlined
+	if (!d.graph.openSpaces.empty())
+	{
+		const cv::Scalar c = colorForTypeBgr(laser::TMeetPointType::OpenSpace);
+		std::vector<std::vector<cv::Point>> polys;
+		for (const auto& s : d.graph.openSpaces)
+		{
+			std::vector<const std::vector<TPoint2D>*> parts = {&s.outline};
+			for (const auto& h : s.holes)
+				parts.push_back(&h);
+			for (const auto* part : parts)
+			{
+				std::vector<cv::Point> q;
+				for (const auto& p : openSpacePolygonInMap(d.graph, s, *part))
+					q.push_back(sp(px(p)));
+				polys.push_back(std::move(q));
+			}
+		}
+		cv::Mat overlay = img.clone();
+		cv::fillPoly(overlay, polys, c, cv::LINE_AA, kShift);
+		cv::addWeighted(overlay, 0.3, img, 0.7, 0, img);
+		cv::polylines(img, polys, true, c, 1, cv::LINE_AA, kShift);
 	}
 
 	// 2) clearance discs, blended 25 % over what is below

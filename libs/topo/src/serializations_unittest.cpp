@@ -110,6 +110,21 @@ TEST(TopoSerialization, AnnotationLocalScan)
 	EXPECT_ANY_THROW(ar << bad);
 }
 
+TEST(TopoSerialization, AnnotationOpenSpace)
+{
+	CAnnotationOpenSpace a;
+	a.openSpaceId = 3;
+	a.area = 115.75;
+	a.outline = {{0, 0}, {12, 0}, {12, 10}, {0, 10}};
+	a.holes = {{{5.5, 4.5}, {5.5, 5.5}, {6.5, 5.5}}, {}};
+	const auto b = roundTrip(a);
+	ASSERT_TRUE(b);
+	EXPECT_EQ(b->openSpaceId, 3u);
+	EXPECT_EQ(b->area, 115.75);
+	EXPECT_EQ(b->outline, a.outline);
+	EXPECT_EQ(b->holes, a.holes);
+}
+
 TEST(TopoSerialization, TopoNodeWithAnnotations)
 {
 	CTopoNode n(17, "crossing \"A\"", {3.0, -4.0, 0.25});
@@ -226,9 +241,14 @@ TEST(TopoAnnotations, SetReplacesSameClass)
 TEST(TopoRegistration, AllClassesRegisteredWithoutClash)
 {
 	registerAllClasses();  // again: harmless
-	const char* ours[] = {"CTopoMap",           "CTopoNode",
-	                      "CTopoArc",           "CAnnotationMeetPoint",
-	                      "CAnnotationGvgPath", "CAnnotationLocalScan"};
+	const char* ours[] = {
+	    "CTopoMap",
+	    "CTopoNode",
+	    "CTopoArc",
+	    "CAnnotationMeetPoint",
+	    "CAnnotationGvgPath",
+	    "CAnnotationLocalScan",
+	    "CAnnotationOpenSpace"};
 	std::map<std::string, int> shortNames;
 	for (const auto* c : mrpt::rtti::getAllRegisteredClasses())
 	{

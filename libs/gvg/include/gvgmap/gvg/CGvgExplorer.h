@@ -21,6 +21,7 @@
 #include <gvgmap/gvg/IRobot.h>
 #include <gvgmap/gvg/TGvgGraph.h>
 #include <gvgmap/gvg/localGvg.h>
+#include <gvgmap/gvg/openSpaces.h>
 #include <gvgmap/laser/CWallHeading.h>
 #include <gvgmap/laser/scanFilter.h>
 #include <gvgmap/laser/segmentation.h>
@@ -41,6 +42,7 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	laser::TSegmentationOptions segmentation;
 	TLocalGvgOptions localGvg;
 	laser::TWallHeadingOptions heading;  //!< [heading_correction]
+	TOpenSpaceOptions openSpaces;        //!< [open_spaces]
 	double max_v = 0.5;                  //!< [m/s]
 	double max_w = 1.0;                  //!< [rad/s]
 	double lookahead = 0.7;              //!< [m] along the local GVG
@@ -120,6 +122,9 @@ public:
 	void step(const TRobotScan& in, double& v, double& w);
 	bool done() const { return m_done; }
 	const TGvgGraph& graph() const { return m_graph; }
+	/** The graph with the extent of its open spaces (their outlines in the
+	 * seen free space, see openSpaces.h): the map to keep at the end. */
+	TGvgGraph graphWithOpenSpaces() const;
 	/** access | follow | done */
 	const std::string& mode() const { return m_mode; }
 	size_t remainingExits() const { return m_graph.countUnexploredExits(); }
@@ -220,6 +225,8 @@ private:
 	mrpt::math::TPose2D m_correction{0, 0, 0};
 	/** The odometry with its heading drift removed with the walls. */
 	laser::CWallHeading m_headingCorrection;
+	/** The free space seen so far, for the extent of open spaces. */
+	COpenSpaceMapper m_openSpaces;
 	mrpt::math::TPose2D m_odometry{0, 0, 0};
 };
 

@@ -37,6 +37,7 @@ struct TMeetPoint
 	double firstSeen = 0;           //!< timestamp [s]
 	mrpt::math::TPose2D truthPose;  //!< ground truth when the input has it
 	bool hasTruth = false;
+	int32_t openSpace = -1;  //!< TGvgGraph::openSpaces index, -1 if none
 };
 
 struct TGvgEdge
@@ -50,10 +51,27 @@ struct TGvgEdge
 	bool revisit = false;  //!< closes a loop (re-visit constraint)
 };
 
+/** An open space (hall, room) around open_space meet-points: the union of
+ * the discs of radius open_space_clearance that fit in the free space the
+ * laser saw, connected to the meet-points' own (see gvg/openSpaces.h). */
+struct TOpenSpace
+{
+	uint32_t id = 0;
+	uint32_t anchor = 0;          //!< node whose frame the outlines are in
+	std::vector<uint32_t> nodes;  //!< open_space meet-points inside
+	/** Boundary, counter-clockwise, in the anchor node's frame (its odometry
+	 * pose) [m]: composed with its mapPose it is in the map frame. */
+	std::vector<mrpt::math::TPoint2D> outline;
+	/** Obstacles inside it (pillars, central blocks), same frame. */
+	std::vector<std::vector<mrpt::math::TPoint2D>> holes;
+	double area = 0;  //!< [m^2] free area (holes excluded)
+};
+
 struct TGvgGraph
 {
-	std::vector<TMeetPoint> nodes;  //!< index == id
-	std::vector<TGvgEdge> edges;    //!< index == id
+	std::vector<TMeetPoint> nodes;       //!< index == id
+	std::vector<TGvgEdge> edges;         //!< index == id
+	std::vector<TOpenSpace> openSpaces;  //!< index == id
 
 	const TMeetPoint* node(uint32_t id) const
 	{

@@ -16,6 +16,7 @@
 
 #include <gvgmap/gvg/CGvgBuilder.h>
 #include <gvgmap/gvg/layout.h>
+#include <gvgmap/gvg/openSpaces.h>
 #include <gvgmap/mapping/CIcpOdometry.h>
 #include <gvgmap/mapping/CScanProcessor.h>
 #include <gvgmap/topo/render.h>
@@ -29,9 +30,10 @@ namespace gvgmap::mapping
 struct TMapBuildOptions
 {
 	TScanProcessorOptions scans;
-	CIcpOdometry::TOptions icp;       //!< section [icp_odometry]
-	gvg::TGvgBuilderOptions builder;  //!< section [gvg_builder]
-	gvg::TLayoutOptions layout;       //!< section [layout]
+	CIcpOdometry::TOptions icp;         //!< section [icp_odometry]
+	gvg::TGvgBuilderOptions builder;    //!< section [gvg_builder]
+	gvg::TLayoutOptions layout;         //!< section [layout]
+	gvg::TOpenSpaceOptions openSpaces;  //!< section [open_spaces]
 	// Section [output]:
 	/** label of the laser to map with; empty = the first 2D scan seen */
 	std::string laser_label;

@@ -76,4 +76,17 @@ public:
 	size_t size() const { return xs.size(); }
 };
 
+/** Node annotation: the open space (hall, room) an open_space meet-point
+ * lies in, on every node of it (gvg::TOpenSpace). Outlines in this node's
+ * frame (its odometry pose) [m]. */
+class CAnnotationOpenSpace : public mrpt::serialization::CSerializable
+{
+	DEFINE_SERIALIZABLE(CAnnotationOpenSpace, gvgmap::topo)
+public:
+	uint32_t openSpaceId = 0;  //!< shared by the nodes of one open space
+	double area = 0;           //!< [m^2] free area
+	std::vector<mrpt::math::TPoint2D> outline;  //!< counter-clockwise
+	std::vector<std::vector<mrpt::math::TPoint2D>> holes;
+};
+
 }  // namespace gvgmap::topo

@@ -8,11 +8,14 @@
 
 namespace gvgmap::topo
 {
-/** The map as JSON: {"nodes": [...], "edges": [...]}. Nodes: id, type,
- * degree, pose (map frame), odom_pose, clearance, observations, visits,
- * first_seen, exits [{bearing, explored, edge}], and truth when known.
+/** The map as JSON: {"nodes": [...], "edges": [...], "open_spaces": [...]}.
+ * Nodes: id, type, degree, pose (map frame), odom_pose, clearance,
+ * observations, visits, first_seen, exits [{bearing, explored, edge}],
+ * truth when known, open_space (its id) when in one.
  * Edges: id, from, to, length, revisit, width_mean, polyline [[x,y],...]
  * (from-node frame), rel_pose {x, y, yaw, cov: 9 numbers row-major}.
+ * Open spaces: id, nodes [ids], area_m2, outline [[x,y],...] (map frame,
+ * counter-clockwise), holes [[[x,y],...], ...] (map frame).
  * Angles in radians, lengths in metres; non-finite numbers become null. */
 std::string mapToJson(const gvg::TGvgGraph& g);
 /** mapToJson() written atomically. \exception std::runtime_error */

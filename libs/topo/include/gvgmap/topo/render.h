@@ -117,6 +117,11 @@ cv::Scalar colorForTypeBgr(laser::TMeetPointType t);
  * position. Empty if an end node does not exist. */
 std::vector<mrpt::math::TPoint2D> edgePolylineInMap(
     const gvg::TGvgGraph& g, const gvg::TGvgEdge& e);
+/** A polygon of an open space (outline or hole, in its anchor node's
+ * frame) in the map frame. */
+std::vector<mrpt::math::TPoint2D> openSpacePolygonInMap(
+    const gvg::TGvgGraph& g, const gvg::TOpenSpace& s,
+    const std::vector<mrpt::math::TPoint2D>& poly);
 
 /** Exit bearing in the map frame [rad]: the odometry-frame bearing rotated by
  * the node's layout correction (mapPose.phi - pose.phi), wrapped to

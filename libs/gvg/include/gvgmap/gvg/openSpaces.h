@@ -1,0 +1,69 @@
+/* gvgmap: the extent of open spaces (halls, rooms), which the paper leaves
+ * as areas where the GVG is not reliable. The laser's free space is kept in
+ * an occupancy grid (MRPT's COccupancyGridMap2D, in the odometry frame); at
+ * the end, an open space is the union of the discs of radius
+ * open_space_clearance that fit in the seen free space (a morphological
+ * opening), the connected part holding open_space meet-points. Corridors
+ * narrower than twice that radius are cut off at their mouths; the corners
+ * of a room are rounded by it (a loss of 0.21 r^2 each). */
+#pragma once
+
+#include <gvgmap/gvg/TGvgGraph.h>
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/math/TPose2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+
+#include <optional>
+
+namespace gvgmap::gvg
+{
+struct TOpenSpaceOptions : public mrpt::config::CLoadableOptions
+{
+	double cell_size = 0.1;  //!< [m] grid of the seen free space
+	/** A scan is inserted after this much motion since the last one
+	 * (0.3 m, 15 deg): the free space changes little in between. */
+	double insert_distance = 0.3;
+	double insert_rotation_deg = 15;
+	double max_range = 10.0;  //!< [m] beams are used up to this range
+	/** Cells with an occupancy probability below this are free (0.4). */
+	double free_probability = 0.4;
+	double simplify = 0.1;  //!< [m] outline tolerance (Douglas-Peucker)
+
+	void loadFromConfigFile(
+	    const mrpt::config::CConfigFileBase& c,
+	    const std::string& section) override;
+	void saveToConfigFile(
+	    mrpt::config::CConfigFileBase& c,
+	    const std::string& section) const override;
+};
+
+class COpenSpaceMapper
+{
+public:
+	explicit COpenSpaceMapper(const TOpenSpaceOptions& o = TOpenSpaceOptions());
+
+	/** Inserts `scan` seen from `robot` (odometry frame) when the robot has
+	 * moved insert_distance or turned insert_rotation_deg since the last
+	 * inserted scan (the first one always). True if inserted. */
+	bool insertScan(
+	    const mrpt::obs::CObservation2DRangeScan& scan,
+	    const mrpt::math::TPose2D& robot);
+
+	/** Replaces g.openSpaces and every node's openSpace: each open_space
+	 * node joins the region of opened free cells at its position, or the
+	 * nearest within discRadius; nodes in one region share it. A node
+	 * with no region near keeps openSpace = -1. */
+	void recordOpenSpaces(TGvgGraph& g, double discRadius) const;
+
+	const mrpt::maps::COccupancyGridMap2D& grid() const { return m_grid; }
+	size_t insertedScans() const { return m_inserted; }
+
+private:
+	TOpenSpaceOptions m_opts;
+	mrpt::maps::COccupancyGridMap2D m_grid;
+	std::optional<mrpt::math::TPose2D> m_lastInsert;
+	size_t m_inserted = 0;
+};
+
+}  // namespace gvgmap::gvg
