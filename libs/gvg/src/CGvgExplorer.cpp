@@ -1040,6 +1040,12 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		const double d = m.position.norm();
 		if (d >= seenDist)
 			return;
+		// No wall is nearer to the node just left than its clearance: a
+		// dead end inside that disc is a partial view (a hall seen while
+		// turning), not the end of a corridor.
+		if (deadEnd && m_prevNode >= 0 &&
+		    (pw - m_lastNodePos).norm() < m_graph.nodes[m_prevNode].clearance)
+			return;
 		// On a known edge the path goes on: no dead end before its end (a
 		// door niche beside it looks like one).
 		if (deadEnd && !m_travelPath.empty() &&
