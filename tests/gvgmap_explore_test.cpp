@@ -150,7 +150,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 	    maps + "Freiburg79_scan.png",
 	    {"--resolution", "0.05", "--max-time", "1200"}, -1);
 	EXPECT_EQ(fr["collisions"].get<int>(), 0);
-	EXPECT_GT(fr["coverage"].get<double>(), 0.95);  // measured: 0.995
+	EXPECT_GT(fr["coverage"].get<double>(), 0.97);  // measured: 0.995
 	const auto& j = fr["eval"]["junctions"];
 	EXPECT_GE(j["precision"].get<double>(), 0.9);  // measured: 1.00
 	EXPECT_GE(j["recall"].get<double>(), 0.75);    // measured: 0.82
@@ -159,10 +159,19 @@ TEST(gvgmap_explore, realBuildingMaps)
 	    maps + "lab_intel.png", {"--resolution", "0.05", "--max-time", "1500"},
 	    -1);
 	EXPECT_EQ(in["collisions"].get<int>(), 0);
-	EXPECT_GT(in["coverage"].get<double>(), 0.95);  // measured: 0.971
+	EXPECT_GT(in["coverage"].get<double>(), 0.97);  // measured: 0.997
 	const auto& ji = in["eval"]["junctions"];
-	EXPECT_GE(ji["precision"].get<double>(), 0.6);  // measured: 0.67
-	EXPECT_GE(ji["recall"].get<double>(), 0.35);    // measured: 0.42
+	EXPECT_GE(ji["precision"].get<double>(), 0.6);  // measured: 0.65
+	EXPECT_GE(ji["recall"].get<double>(), 0.4);     // measured: 0.45
+
+	// Clutter: the robot ends wedged between chairs (see README), but it
+	// never collides and the frontiers took it beyond its start pocket
+	// (12 % coverage without them).
+	const auto fu = explore(
+	    maps + "lab_intel_furnitures.png",
+	    {"--resolution", "0.05", "--max-time", "1500"}, -1);
+	EXPECT_EQ(fu["collisions"].get<int>(), 0);
+	EXPECT_GT(fu["coverage"].get<double>(), 0.45);  // measured: 0.55
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

@@ -33,6 +33,7 @@ void TExplorerOptions::loadFromConfigFile(
 	localGvg.loadFromConfigFile(c, "local_gvg");
 	heading.loadFromConfigFile(c, "heading_correction");
 	openSpaces.loadFromConfigFile(c, "open_spaces");
+	frontiers.loadFromConfigFile(c, "frontiers");
 	MRPT_LOAD_CONFIG_VAR(max_v, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_w, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(lookahead, double, c, s);
@@ -67,6 +68,7 @@ void TExplorerOptions::saveToConfigFile(
 	localGvg.saveToConfigFile(c, "local_gvg");
 	heading.saveToConfigFile(c, "heading_correction");
 	openSpaces.saveToConfigFile(c, "open_spaces");
+	frontiers.saveToConfigFile(c, "frontiers");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_v, "[m/s] exploration speed");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_w, "[rad/s] turn rate limit");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(lookahead, "[m] pursuit point along the GVG");
@@ -134,7 +136,11 @@ namespace
 constexpr double kMinWallLength = 1.0;  // [m] shorter segments ignored
 constexpr double kMinWallWeight = 2.0;  // [m] of matched walls to trust
 const double kWallMatch = mrpt::DEG2RAD(4.0);
-constexpr size_t kAccessMemory = 3000;  // obstacle points kept while accessing
+constexpr size_t kAccessMemory = 3000;
+constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
+constexpr double kStuckTime = 60;       // [s]
+constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip  //
+                                        // obstacle points kept while accessing
 constexpr double kRidgeTolerance = 0.25;    // [m] equidistance to two obstacles
 constexpr double kOpenSpaceDistance = 1.5;  // [m] nearest obstacle farther
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
@@ -687,7 +693,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 			}
 		}
 	}
-	if (m_prevNode >= 0 && in >= 0)
+	if (m_prevNode >= 0 && in >= 0 && !(m_frontierTrip && !isNew))
 	{
 		// A new edge unless we came back along a known one.
 		const bool known = node.exits[in].edge >= 0 && m_prevExit >= 0 &&
@@ -769,6 +775,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		}
 		node.exits[in].explored = true;
 	}
+	m_frontierTrip = false;
 	// Next: an unexplored exit here, or the nearest node with one.
 	const auto plan = planNextExit(m_graph, id, m_avoidEdges, m_avoidExits);
 	if (logger)
@@ -789,9 +796,12 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	}
 	if (!plan)
 	{
-		m_done = true;
-		m_mode = "done";
-		m_prevNode = static_cast<int>(id);
+		leaveThrough(id, -1);
+		if (!startFrontierTravel(pose))
+		{
+			m_done = true;
+			m_mode = "done";
+		}
 		return;
 	}
 	const int out =
@@ -814,6 +824,160 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		if (e.from != id)
 			std::reverse(m_travelPath.begin(), m_travelPath.end());
 	}
+}
+
+void CGvgExplorer::checkProgress(const TPose2D& pose)
+{
+	const TPoint2D here(pose.x, pose.y);
+	if (m_path.size() <= 1 || (here - m_progressPos).norm() > kStuckDistance)
+	{
+		m_progressPos = here;
+		m_progressTime = m_time;
+		return;
+	}
+	if (m_mode == "frontier" || m_time - m_progressTime < kStuckTime)
+		return;
+	// Going round in a pocket of clutter, or blocked: what the robot was
+	// doing is given up.
+	if (m_plannedEdge >= 0)
+		m_avoidEdges.insert(static_cast<uint32_t>(m_plannedEdge));
+	if (m_prevNode >= 0 && m_prevExit >= 0)
+		m_avoidExits.insert({static_cast<uint32_t>(m_prevNode), m_prevExit});
+	if (logger)
+		logger(
+		    "t=" + std::to_string(static_cast<int>(m_time)) +
+		    " no progress for " + std::to_string(static_cast<int>(kStuckTime)) +
+		    " s: edge and exit given up");
+	m_plannedEdge = -1;
+	m_travelPath.clear();
+	m_progressPos = here;
+	m_progressTime = m_time;
+	if (!startFrontierTravel(pose))
+	{
+		m_done = true;
+		m_mode = "done";
+	}
+}
+
+bool CGvgExplorer::startFrontierTravel(const TPose2D& pose)
+{
+	if (!m_opts.frontiers.enabled)
+		return false;
+	m_frontier = nearestFrontier(
+	    m_openSpaces, {pose.x, pose.y}, m_opts.frontiers,
+	    m_opts.openSpaces.free_probability, m_forgetFrontiers);
+	if (!m_frontier)
+		return false;
+	if (logger)
+		logger(
+		    "t=" + std::to_string(static_cast<int>(m_time)) +
+		    " no exit left: frontier at (" +
+		    std::to_string(m_frontier->frontier.x) + ", " +
+		    std::to_string(m_frontier->frontier.y) + "), " +
+		    std::to_string(m_frontier->length) + " m away");
+	m_mode = "frontier";
+	m_frontierTrip = true;
+	m_frontierReplans = 0;
+	m_frontierIndex = 0;
+	m_frontierStart = m_frontierChecked = m_time;
+	m_candidate.reset();
+	m_challenger.reset();
+	m_travelPath.clear();
+	m_turning = false;
+	return true;
+}
+
+void CGvgExplorer::endFrontierTravel(const TPose2D& pose)
+{
+	// Whether reached, seen from afar or given up: not chosen again.
+	m_forgetFrontiers.push_back(m_frontier->frontier);
+	const TPoint2D f = m_frontier->frontier;
+	m_frontier.reset();
+	// Access the GVG here, heading on towards the unseen space.
+	m_mode = "access";
+	m_heading = std::atan2(f.y - pose.y, f.x - pose.x);
+	m_headingSet = true;
+	m_accessMemory.clear();
+	m_accessTurned = 0;
+	m_accessLastPhi.reset();
+	m_lastTarget.reset();
+}
+
+void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
+{
+	const TPoint2D here(pose.x, pose.y);
+	if (m_turning)
+	{
+		// The safety layer stopped the robot: an obstacle the grid does not
+		// hold (a table leg between rays). Into the plan with it, and again.
+		m_turning = false;
+		for (const auto& [cell, p] : m_nearObstacles)
+			m_openSpaces.addWall(p.x, p.y);
+		const TPoint2D f = m_frontier->frontier;
+		auto again =
+		    ++m_frontierReplans <= kFrontierReplans
+		        ? nearestFrontier(
+		              m_openSpaces, here, m_opts.frontiers,
+		              m_opts.openSpaces.free_probability, m_forgetFrontiers)
+		        : std::nullopt;
+		if (logger)
+			logger(
+			    "frontier path blocked: " +
+			    std::string(again ? "planned again" : "given up"));
+		if (!again)
+		{
+			endFrontierTravel(pose);
+			return;
+		}
+		m_frontier = again;
+		m_frontierIndex = 0;
+		if ((again->frontier - f).norm() > m_opts.frontiers.forget_radius)
+			m_frontierStart = m_time;  // another frontier: its own time
+	}
+	const auto& path = m_frontier->path;
+	const bool late =
+	    m_time - m_frontierStart > m_opts.frontiers.max_travel_time;
+	bool seen = false;
+	if (m_time - m_frontierChecked > 2.0)
+	{
+		m_frontierChecked = m_time;
+		seen = !isFrontierNear(
+		    m_openSpaces, m_frontier->frontier, m_opts.frontiers.goal_distance,
+		    m_opts.openSpaces.free_probability);
+	}
+	if ((path.back() - here).norm() < 0.3 || late || seen)
+	{
+		if (logger)
+			logger(
+			    std::string("frontier ") +
+			    (late   ? "given up"
+			     : seen ? "seen"
+			            : "reached") +
+			    ": accessing the GVG");
+		endFrontierTravel(pose);
+		return;
+	}
+	// Pure pursuit of the path point `lookahead` beyond the nearest one.
+	size_t k = m_frontierIndex;
+	double best = std::numeric_limits<double>::infinity();
+	for (size_t i = m_frontierIndex;
+	     i < path.size() && i < m_frontierIndex + 50; i++)
+		if ((path[i] - here).norm() < best)
+		{
+			best = (path[i] - here).norm();
+			k = i;
+		}
+	m_frontierIndex = k;
+	size_t j = k;
+	double ahead = 0;
+	while (j + 1 < path.size() && ahead < m_opts.lookahead)
+	{
+		ahead += (path[j + 1] - path[j]).norm();
+		j++;
+	}
+	const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+	const TPoint2D d = path[j] - here;
+	steerTowards({c * d.x + s * d.y, -s * d.x + c * d.y}, m_opts, v, w);
 }
 
 std::optional<TPoint2D> CGvgExplorer::travelTarget(const TPose2D& pose)
@@ -958,6 +1122,14 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		m_openSpaces.insertScan(*in.scan, pose);
 	if (m_done || !in.scan)
 		return;
+	checkProgress(pose);
+	if (m_done)
+		return;
+	if (m_mode == "frontier")
+	{
+		frontierStep(pose, v, w);
+		return;
+	}
 
 	// The local GVG, recomputed after some motion and moved into the
 	// current robot frame in between.

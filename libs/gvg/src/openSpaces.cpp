@@ -73,9 +73,36 @@ bool COpenSpaceMapper::insertScan(
 	}
 	m_grid.insertObservation(
 	    scan, mrpt::poses::CPose3D(mrpt::poses::CPose2D(robot)));
+	const mrpt::poses::CPose2D sensor =
+	    mrpt::poses::CPose2D(robot) +
+	    mrpt::poses::CPose2D(mrpt::poses::CPose3D(scan.sensorPose));
+	for (size_t i = 0; i < scan.getScanSize(); i++)
+	{
+		const double r = scan.getScanRange(i);
+		if (!scan.getScanRangeValidity(i) || !(r > 0) ||
+		    r >= m_opts.max_range || r >= scan.maxRange)
+			continue;
+		const double a = scan.getScanAngle(i);
+		double x, y;
+		sensor.composePoint(r * std::cos(a), r * std::sin(a), x, y);
+		m_walls.insert(wallKey(x, y));
+	}
 	m_lastInsert = robot;
 	m_inserted++;
 	return true;
+}
+
+uint64_t COpenSpaceMapper::wallKey(double x, double y) const
+{
+	const auto ix = static_cast<int64_t>(std::floor(x / m_opts.cell_size));
+	const auto iy = static_cast<int64_t>(std::floor(y / m_opts.cell_size));
+	return (static_cast<uint64_t>(ix) << 32) ^
+	       (static_cast<uint64_t>(iy) & 0xffffffffULL);
+}
+
+bool COpenSpaceMapper::isWall(double x, double y) const
+{
+	return m_walls.count(wallKey(x, y)) > 0;
 }
 
 namespace

@@ -20,6 +20,7 @@
 
 #include <gvgmap/gvg/IRobot.h>
 #include <gvgmap/gvg/TGvgGraph.h>
+#include <gvgmap/gvg/frontiers.h>
 #include <gvgmap/gvg/localGvg.h>
 #include <gvgmap/gvg/openSpaces.h>
 #include <gvgmap/laser/CWallHeading.h>
@@ -43,6 +44,7 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	TLocalGvgOptions localGvg;
 	laser::TWallHeadingOptions heading;  //!< [heading_correction]
 	TOpenSpaceOptions openSpaces;        //!< [open_spaces]
+	TFrontierOptions frontiers;          //!< [frontiers]
 	double max_v = 0.5;                  //!< [m/s]
 	double max_w = 1.0;                  //!< [rad/s]
 	double lookahead = 0.7;              //!< [m] along the local GVG
@@ -125,6 +127,8 @@ public:
 	/** The graph with the extent of its open spaces (their outlines in the
 	 * seen free space, see openSpaces.h): the map to keep at the end. */
 	TGvgGraph graphWithOpenSpaces() const;
+	/** The free space the laser saw (odometry frame). */
+	const COpenSpaceMapper& seenSpace() const { return m_openSpaces; }
 	/** access | follow | done */
 	const std::string& mode() const { return m_mode; }
 	size_t remainingExits() const { return m_graph.countUnexploredExits(); }
@@ -227,6 +231,27 @@ private:
 	laser::CWallHeading m_headingCorrection;
 	/** The free space seen so far, for the extent of open spaces. */
 	COpenSpaceMapper m_openSpaces;
+	/** Frontier travel (mode "frontier"): no exit is left but unseen
+	 * space is; the robot drives there along free cells, then accesses
+	 * the GVG again. */
+	std::optional<TFrontierPath> m_frontier;
+	size_t m_frontierIndex = 0;
+	double m_frontierStart = 0;    //!< [s]
+	double m_frontierChecked = 0;  //!< [s] last check it is still one
+	int m_frontierReplans = 0;     //!< paths blocked on this trip
+	std::vector<mrpt::math::TPoint2D> m_forgetFrontiers;
+	/** Since the last node the robot drove to a frontier: an arrival at a
+	 * known node adds no edge (the drive was no GVG path). */
+	bool m_frontierTrip = false;
+	/** Watchdog: where and when the robot last made progress (moved
+	 * kStuckDistance); no progress for kStuckTime and it gives up what it
+	 * is doing (the edge or exit) and goes on from a frontier. */
+	mrpt::math::TPoint2D m_progressPos;
+	double m_progressTime = 0;
+	void checkProgress(const mrpt::math::TPose2D& pose);
+	bool startFrontierTravel(const mrpt::math::TPose2D& pose);
+	void frontierStep(const mrpt::math::TPose2D& pose, double& v, double& w);
+	void endFrontierTravel(const mrpt::math::TPose2D& pose);
 	mrpt::math::TPose2D m_odometry{0, 0, 0};
 };
 

@@ -14,7 +14,9 @@
 #include <mrpt/math/TPose2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
+#include <cstdint>
 #include <optional>
+#include <unordered_set>
 
 namespace gvgmap::gvg
 {
@@ -58,8 +60,17 @@ public:
 
 	const mrpt::maps::COccupancyGridMap2D& grid() const { return m_grid; }
 	size_t insertedScans() const { return m_inserted; }
+	/** Whether a laser return of an inserted scan fell in the grid cell of
+	 * (x, y). The grid's own occupied cells miss parts of walls: rays seen
+	 * at grazing angles clear them again (frontiers need the walls). */
+	bool isWall(double x, double y) const;
+	/** Marks the cell of (x, y) as holding a return (an obstacle seen by
+	 * other means, e.g. one that stopped the robot). */
+	void addWall(double x, double y) { m_walls.insert(wallKey(x, y)); }
 
 private:
+	uint64_t wallKey(double x, double y) const;
+	std::unordered_set<uint64_t> m_walls;
 	TOpenSpaceOptions m_opts;
 	mrpt::maps::COccupancyGridMap2D m_grid;
 	std::optional<mrpt::math::TPose2D> m_lastInsert;
