@@ -135,6 +135,16 @@ TEST(gvgmap_explore, hallwayIsRecordedAsOneOpenSpace)
 	EXPECT_EQ(n["open_space"].get<int>(), 0);
 	EXPECT_NEAR(n["pose"]["x"].get<double>(), 6.0, 0.2);
 	EXPECT_NEAR(n["pose"]["y"].get<double>(), 5.0, 0.2);
+
+	// Seed 4 sees a fourth, southern exit of the hall that is no branch:
+	// set off through twice, the GVG leads elsewhere; with the hall seen
+	// whole (no frontier) and no corridor that way, it is dropped.
+	std::string out4;
+	expectPerfect(explore("hallway", {"--seed", "4"}, 0, &out4), "hallway 4");
+	const auto m4 = nlohmann::json::parse(readText(out4 + "/map.json"));
+	for (const auto& node : m4["nodes"])
+		if (node["type"] == "open_space")
+			EXPECT_EQ(node["degree"].get<int>(), 3);
 }
 
 TEST(gvgmap_explore, realBuildingMaps)

@@ -139,8 +139,11 @@ const double kWallMatch = mrpt::DEG2RAD(4.0);
 constexpr size_t kAccessMemory = 3000;
 constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
 constexpr double kStuckTime = 60;       // [s]
-constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip  //
-                                        // obstacle points kept while accessing
+constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip
+constexpr double kDropFreeRun = 1.0;    // [m] see stop()
+const double kDropCone =
+    mrpt::DEG2RAD(60.0);  //
+                          // obstacle points kept while accessing
 constexpr double kRidgeTolerance = 0.25;    // [m] equidistance to two obstacles
 constexpr double kOpenSpaceDistance = 1.5;  // [m] nearest obstacle farther
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
@@ -798,10 +801,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	{
 		leaveThrough(id, -1);
 		if (!startFrontierTravel(pose))
-		{
-			m_done = true;
-			m_mode = "done";
-		}
+			stop();
 		return;
 	}
 	const int out =
@@ -853,10 +853,70 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 	m_progressPos = here;
 	m_progressTime = m_time;
 	if (!startFrontierTravel(pose))
+		stop();
+}
+
+void CGvgExplorer::stop()
+{
+	m_done = true;
+	m_mode = "done";
+	if (!m_opts.frontiers.enabled)
+		return;
+	// No frontier is left: the space beyond an exit given up (the robot set
+	// off through it twice and the GVG led elsewhere) is seen. It was no
+	// branch: dropped, so that the map does not claim a way on.
+	// Kept (unexplored) when the free space goes on, around its bearing
+	// and away from the other exits, well beyond the node's disc: a
+	// corridor the robot could not enter (its bearing may be off).
+	std::map<uint32_t, std::vector<int>> drop;
+	for (const auto& [node, exit] : m_avoidExits)
 	{
-		m_done = true;
-		m_mode = "done";
+		const auto& n = m_graph.nodes[node];
+		if (exit < 0 || exit >= static_cast<int>(n.exits.size()) ||
+		    n.exits[exit].explored)
+			continue;
+		const double far = 2 * n.clearance + kDropFreeRun;
+		bool corridor = false;
+		for (double d = -kDropCone; d <= kDropCone && !corridor; d += 0.05)
+		{
+			const double b = n.exits[exit].bearing + d;
+			bool other = false;
+			for (size_t k = 0; k < n.exits.size(); k++)
+				other |= static_cast<int>(k) != exit &&
+				         std::abs(wrapToPi(b - n.exits[k].bearing)) <
+				             kOtherExitAngle;
+			if (other)
+				continue;
+			double run = 0;
+			while (run < far && m_openSpaces.isFree(
+			                        n.pose.x + run * std::cos(b),
+			                        n.pose.y + run * std::sin(b)))
+				run += 0.05;
+			corridor = run >= far;
+		}
+		if (!corridor)
+			drop[node].push_back(exit);
 	}
+	for (auto& [node, exits] : drop)
+	{
+		auto& n = m_graph.nodes[node];
+		std::sort(exits.rbegin(), exits.rend());
+		for (int k : exits)
+		{
+			if (logger)
+				logger(
+				    "node " + std::to_string(node) + ": exit " +
+				    std::to_string(
+				        static_cast<int>(mrpt::RAD2DEG(n.exits[k].bearing))) +
+				    " given up in seen space: dropped");
+			n.exits.erase(n.exits.begin() + k);
+		}
+		n.degree = static_cast<uint32_t>(n.exits.size());
+		n.type = nodeType(
+		    n, n.type == laser::TMeetPointType::DeadEnd, n.pose.phi,
+		    m_opts.open_space_clearance);
+	}
+	m_avoidExits.clear();
 }
 
 bool CGvgExplorer::startFrontierTravel(const TPose2D& pose)

@@ -105,6 +105,17 @@ bool COpenSpaceMapper::isWall(double x, double y) const
 	return m_walls.count(wallKey(x, y)) > 0;
 }
 
+bool COpenSpaceMapper::isFree(double x, double y) const
+{
+	const int cx = m_grid.x2idx(static_cast<float>(x));
+	const int cy = m_grid.y2idx(static_cast<float>(y));
+	if (cx < 0 || cy < 0 || cx >= static_cast<int>(m_grid.getSizeX()) ||
+	    cy >= static_cast<int>(m_grid.getSizeY()))
+		return false;
+	return m_grid.getCell(cx, cy) > 1.0 - m_opts.free_probability &&
+	       !isWall(x, y);
+}
+
 namespace
 {
 // One cell of padding around the grid: the distance transform then sees

@@ -250,6 +250,8 @@ private:
 	double m_progressTime = 0;
 	void checkProgress(const mrpt::math::TPose2D& pose);
 	bool startFrontierTravel(const mrpt::math::TPose2D& pose);
+	/** The end: nothing left to explore (or nothing reachable). */
+	void stop();
 	void frontierStep(const mrpt::math::TPose2D& pose, double& v, double& w);
 	void endFrontierTravel(const mrpt::math::TPose2D& pose);
 	mrpt::math::TPose2D m_odometry{0, 0, 0};

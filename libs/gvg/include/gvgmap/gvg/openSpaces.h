@@ -64,6 +64,8 @@ public:
 	 * (x, y). The grid's own occupied cells miss parts of walls: rays seen
 	 * at grazing angles clear them again (frontiers need the walls). */
 	bool isWall(double x, double y) const;
+	/** Whether the cell of (x, y) was seen free and holds no return. */
+	bool isFree(double x, double y) const;
 	/** Marks the cell of (x, y) as holding a return (an obstacle seen by
 	 * other means, e.g. one that stopped the robot). */
 	void addWall(double x, double y) { m_walls.insert(wallKey(x, y)); }
