@@ -174,7 +174,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 	EXPECT_GE(ji["precision"].get<double>(), 0.6);  // measured: 0.65
 	EXPECT_GE(ji["recall"].get<double>(), 0.4);     // measured: 0.45
 
-	// Clutter: the robot ends wedged between chairs (see README), but it
+	// Clutter: the robot ends stuck among chairs (see README), but it
 	// never collides and the frontiers took it beyond its start pocket
 	// (12 % coverage without them).
 	const auto fu = explore(

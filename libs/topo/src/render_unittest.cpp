@@ -5,6 +5,7 @@
 #include <mrpt/opengl/CSetOfLines.h>
 #include <mrpt/opengl/CSphere.h>
 #include <mrpt/opengl/CText.h>
+#include <mrpt/poses/CPose2D.h>
 
 #include <cmath>
 #include <filesystem>
@@ -405,6 +406,50 @@ TEST(render, referenceEdges)
 	    topo::buildMap3DScene(d)->getByName("reference_edges"));
 	ASSERT_TRUE(lines);
 	EXPECT_EQ(lines->size(), 2u);
+}
+
+// An open space anchored on node 1 (whose map pose differs from its
+// odometry pose): filled where it is, cut out at its hole, outlined in 3D.
+TEST(render, openSpaceFilledWithItsHole)
+{
+	auto d = makeSmallMap();
+	const mrpt::poses::CPose2D anchor(d.graph.nodes[1].mapPose);
+	const auto local = [&](std::vector<TPoint2D> mapPoly)
+	{
+		for (auto& p : mapPoly)
+		{
+			TPoint2D q;
+			anchor.inverseComposePoint(p.x, p.y, q.x, q.y);
+			p = q;
+		}
+		return mapPoly;
+	};
+	gvg::TOpenSpace os;
+	os.anchor = 1;
+	os.nodes = {1};
+	os.outline = local({{11, 1}, {13, 1}, {13, 6}, {11, 6}});
+	os.holes = {local({{11.6, 3.6}, {11.6, 4.4}, {12.4, 4.4}, {12.4, 3.6}})};
+	os.area = 10 - 0.64;
+	d.graph.openSpaces = {os};
+	d.graph.nodes[1].openSpace = 0;
+	topo::TPngOptions o;
+	o.draw_labels = false;
+	const cv::Mat img = topo::renderMapImage(d, o);
+	const auto m = topo::computePngMapping(d, o);
+	const cv::Vec3b in = pixelAt(img, m, {12.5, 2});  // BGR
+	EXPECT_LT(in[0], 200);  // yellow tint: blue down, red and green up
+	EXPECT_GT(in[1], 230);
+	EXPECT_GT(in[2], 245);
+	EXPECT_EQ(pixelAt(img, m, {12, 4}), cv::Vec3b(255, 255, 255));  // hole
+	EXPECT_EQ(pixelAt(img, m, {14.5, 3}), cv::Vec3b(255, 255, 255));
+	const auto lines = std::dynamic_pointer_cast<mrpt::opengl::CSetOfLines>(
+	    topo::buildMap3DScene(d)->getByName("open_spaces"));
+	ASSERT_TRUE(lines);
+	EXPECT_EQ(lines->size(), 8u);  // outline and hole, 4 sides each
+	double x0, y0, z0, x1, y1, z1;
+	lines->getLineByIndex(0, x0, y0, z0, x1, y1, z1);
+	EXPECT_NEAR(x0, 11, 1e-9);
+	EXPECT_NEAR(y0, 1, 1e-9);
 }
 
 TEST(render, pngToMissingDirectoryThrows)
