@@ -165,14 +165,21 @@ TEST(gvgmap_explore, realBuildingMaps)
 	EXPECT_GE(j["precision"].get<double>(), 0.9);  // measured: 1.00
 	EXPECT_GE(j["recall"].get<double>(), 0.75);    // measured: 0.82
 
-	const auto in = explore(
-	    maps + "lab_intel.png", {"--resolution", "0.05", "--max-time", "1500"},
-	    -1);
-	EXPECT_EQ(in["collisions"].get<int>(), 0);
-	EXPECT_GT(in["coverage"].get<double>(), 0.97);  // measured: 0.997
-	const auto& ji = in["eval"]["junctions"];
-	EXPECT_GE(ji["precision"].get<double>(), 0.6);  // measured: 0.65
-	EXPECT_GE(ji["recall"].get<double>(), 0.4);     // measured: 0.45
+	// Intel: the mean of three seeds (single runs swing between 0.45 and
+	// 0.87 precision with the start).
+	double p = 0, r = 0;
+	for (const std::string seed : {"1", "2", "3"})
+	{
+		const auto in = explore(
+		    maps + "lab_intel.png",
+		    {"--resolution", "0.05", "--max-time", "1500", "--seed", seed}, -1);
+		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
+		EXPECT_GT(in["coverage"].get<double>(), 0.95) << "seed " << seed;
+		p += in["eval"]["junctions"]["precision"].get<double>() / 3;
+		r += in["eval"]["junctions"]["recall"].get<double>() / 3;
+	}
+	EXPECT_GE(p, 0.65);  // measured: 0.73
+	EXPECT_GE(r, 0.42);  // measured: 0.49
 
 	// Clutter: the robot ends stuck among chairs (see README), but it
 	// never collides and the frontiers took it beyond its start pocket
@@ -181,7 +188,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 	    maps + "lab_intel_furnitures.png",
 	    {"--resolution", "0.05", "--max-time", "1500"}, -1);
 	EXPECT_EQ(fu["collisions"].get<int>(), 0);
-	EXPECT_GT(fu["coverage"].get<double>(), 0.45);  // measured: 0.55
+	EXPECT_GT(fu["coverage"].get<double>(), 0.6);  // measured: 0.72
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

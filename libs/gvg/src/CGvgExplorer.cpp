@@ -137,6 +137,7 @@ constexpr double kMinWallLength = 1.0;  // [m] shorter segments ignored
 constexpr double kMinWallWeight = 2.0;  // [m] of matched walls to trust
 const double kWallMatch = mrpt::DEG2RAD(4.0);
 constexpr size_t kAccessMemory = 3000;
+constexpr double kCreepSpeed = 0.1;  // [m/s] safe speed below: nearly blocked
 constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
 constexpr double kStuckTime = 60;       // [s]
 constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip
@@ -1143,17 +1144,19 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 	const double safe = safeSpeed(near, v, w, m_opts.robot_radius);
 	const double dt = m_lastStepTime ? in.time - *m_lastStepTime : 0;
 	m_lastStepTime = in.time;
-	if (safe >= 0.02 || v < 0.02)
+	if (safe >= kCreepSpeed || v < 0.02)
 	{
 		m_blockedTime = 0;
 		v = std::min(v, safe);
 		return;
 	}
 	// Blocked for a second (the target lies in a corner, or the robot
-	// faces a wall on a dead end): turn round in place, then go on.
+	// faces a wall on a dead end), or creeping for 3 s (the GVG squeezes
+	// between chairs): turn round in place, then go on.
 	m_blockedTime += dt;
-	v = 0;
-	if (m_blockedTime > 1.0)
+	const bool creeping = safe >= 0.02;
+	v = creeping ? safe : 0;
+	if (m_blockedTime > (creeping ? 3.0 : 1.0))
 	{
 		m_heading = wrapToPi(m_path.back().phi + M_PI);
 		m_headingSet = true;
