@@ -196,6 +196,10 @@ TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)
 	for (const std::string w : {"t_junction", "crossing"})
 		for (const std::string seed : {"2", "4"})
 			expectPerfect(explore(w, {"--seed", seed}), w + " seed " + seed);
+	// Seed 5 records the crossing's south exit 50 deg off: set off through
+	// twice, the robot went east; tried again over the seen free space
+	// along the corridor found near it, the branch is explored.
+	expectPerfect(explore("crossing", {"--seed", "5"}), "crossing seed 5");
 	// The shipped ini holds the defaults: the same run.
 	const auto a = explore("l_turn", {"--seed", "2"});
 	const auto b = explore(

@@ -142,6 +142,8 @@ constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
 constexpr double kStuckTime = 60;       // [s]
 constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip
 constexpr double kDropFreeRun = 1.0;    // [m] see stop()
+constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
+constexpr double kRetryMaxPath = 15.0;  // [m] idem
 const double kDropCone =
     mrpt::DEG2RAD(60.0);  //
                           // obstacle points kept while accessing
@@ -801,7 +803,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	if (!plan)
 	{
 		leaveThrough(id, -1);
-		if (!startFrontierTravel(pose))
+		if (!startFrontierTravel(pose) && !startExitRetry(pose))
 			stop();
 		return;
 	}
@@ -853,8 +855,88 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 	m_travelPath.clear();
 	m_progressPos = here;
 	m_progressTime = m_time;
-	if (!startFrontierTravel(pose))
+	if (!startFrontierTravel(pose) && !startExitRetry(pose))
 		stop();
+}
+
+std::optional<double> CGvgExplorer::corridorOf(uint32_t node, int exit) const
+{
+	const auto& n = m_graph.nodes[node];
+	const double far = 2 * n.clearance + kDropFreeRun;
+	for (double d = -kDropCone; d <= kDropCone; d += 0.05)
+	{
+		const double b = n.exits[exit].bearing + d;
+		bool other = false;
+		for (size_t k = 0; k < n.exits.size(); k++)
+			other |=
+			    static_cast<int>(k) != exit &&
+			    std::abs(wrapToPi(b - n.exits[k].bearing)) < kOtherExitAngle;
+		if (other)
+			continue;
+		double run = 0;
+		while (run < far &&
+		       m_openSpaces.isFree(
+		           n.pose.x + run * std::cos(b), n.pose.y + run * std::sin(b)))
+			run += 0.05;
+		if (run >= far)
+			return b;
+	}
+	return std::nullopt;
+}
+
+bool CGvgExplorer::startExitRetry(const TPose2D& pose)
+{
+	if (!m_opts.frontiers.enabled)
+		return false;
+	// Each exit given up with a corridor beyond it is tried once more,
+	// driving into the corridor over the seen free space.
+	for (const auto& [node, exit] : m_avoidExits)
+	{
+		const auto& n = m_graph.nodes[node];
+		if (m_retriedExits.count({node, exit}) || exit < 0 ||
+		    exit >= static_cast<int>(n.exits.size()) || n.exits[exit].explored)
+			continue;
+		m_retriedExits.insert({node, exit});
+		const auto b = corridorOf(node, exit);
+		if (!b)
+			continue;
+		const double into = n.clearance + kRetryInto;
+		const TPoint2D target(
+		    n.pose.x + into * std::cos(*b), n.pose.y + into * std::sin(*b));
+		auto path = pathTo(
+		    m_openSpaces, {pose.x, pose.y}, target, m_opts.frontiers,
+		    m_opts.openSpaces.free_probability);
+		// Far: the odometry drifts on the way (no node is recognised on a
+		// trip over the grid), and an edge to a node mistaken for another
+		// would bend the whole layout.
+		if (!path || path->length > kRetryMaxPath)
+			continue;
+		if (logger)
+			logger(
+			    "t=" + std::to_string(static_cast<int>(m_time)) + " exit " +
+			    std::to_string(static_cast<int>(mrpt::RAD2DEG(*b))) +
+			    " of node " + std::to_string(node) +
+			    " tried again over the seen space");
+		m_frontier = std::move(path);
+		m_mode = "frontier";
+		m_retry = true;
+		m_retryPassed = false;
+		m_retryBearing = *b;
+		m_frontierTrip = false;
+		m_frontierReplans = kFrontierReplans;  // blocked: no other plan
+		m_frontierIndex = 0;
+		m_frontierStart = m_frontierChecked = m_time;
+		m_candidate.reset();
+		m_challenger.reset();
+		m_travelPath.clear();
+		m_turning = false;
+		// The edge found will start at that node, through that exit.
+		m_prevNode = static_cast<int>(node);
+		m_prevExit = exit;
+		m_lastNodePos = TPoint2D(n.pose.x, n.pose.y);
+		return true;
+	}
+	return false;
 }
 
 void CGvgExplorer::stop()
@@ -871,33 +953,11 @@ void CGvgExplorer::stop()
 	// corridor the robot could not enter (its bearing may be off).
 	std::map<uint32_t, std::vector<int>> drop;
 	for (const auto& [node, exit] : m_avoidExits)
-	{
-		const auto& n = m_graph.nodes[node];
-		if (exit < 0 || exit >= static_cast<int>(n.exits.size()) ||
-		    n.exits[exit].explored)
-			continue;
-		const double far = 2 * n.clearance + kDropFreeRun;
-		bool corridor = false;
-		for (double d = -kDropCone; d <= kDropCone && !corridor; d += 0.05)
-		{
-			const double b = n.exits[exit].bearing + d;
-			bool other = false;
-			for (size_t k = 0; k < n.exits.size(); k++)
-				other |= static_cast<int>(k) != exit &&
-				         std::abs(wrapToPi(b - n.exits[k].bearing)) <
-				             kOtherExitAngle;
-			if (other)
-				continue;
-			double run = 0;
-			while (run < far && m_openSpaces.isFree(
-			                        n.pose.x + run * std::cos(b),
-			                        n.pose.y + run * std::sin(b)))
-				run += 0.05;
-			corridor = run >= far;
-		}
-		if (!corridor)
+		if (exit >= 0 &&
+		    exit < static_cast<int>(m_graph.nodes[node].exits.size()) &&
+		    !m_graph.nodes[node].exits[exit].explored &&
+		    !corridorOf(node, exit))
 			drop[node].push_back(exit);
-	}
 	for (auto& [node, exits] : drop)
 	{
 		auto& n = m_graph.nodes[node];
@@ -951,12 +1011,19 @@ bool CGvgExplorer::startFrontierTravel(const TPose2D& pose)
 void CGvgExplorer::endFrontierTravel(const TPose2D& pose)
 {
 	// Whether reached, seen from afar or given up: not chosen again.
-	m_forgetFrontiers.push_back(m_frontier->frontier);
+	if (!m_retry)
+		m_forgetFrontiers.push_back(m_frontier->frontier);
 	const TPoint2D f = m_frontier->frontier;
 	m_frontier.reset();
-	// Access the GVG here, heading on towards the unseen space.
+	// Access the GVG here, heading on towards the unseen space (along the
+	// corridor of an exit tried again).
 	m_mode = "access";
-	m_heading = std::atan2(f.y - pose.y, f.x - pose.x);
+	m_heading =
+	    m_retry ? m_retryBearing : std::atan2(f.y - pose.y, f.x - pose.x);
+	// Along a corridor tried again, face it first: the laser sees only
+	// ahead, and the GVG branch chosen is the one in view.
+	m_turning = m_retry;
+	m_retry = false;
 	m_headingSet = true;
 	m_accessMemory.clear();
 	m_accessTurned = 0;
@@ -999,7 +1066,14 @@ void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
 	const bool late =
 	    m_time - m_frontierStart > m_opts.frontiers.max_travel_time;
 	bool seen = false;
-	if (m_time - m_frontierChecked > 2.0)
+	if (m_retry && !m_retryPassed &&
+	    (here - m_lastNodePos).norm() < m_opts.exit_circle_radius)
+	{
+		m_retryPassed = true;  // the edge's path starts here
+		m_edgePath.clear();
+		m_travelled = 0;
+	}
+	if (!m_retry && m_time - m_frontierChecked > 2.0)
 	{
 		m_frontierChecked = m_time;
 		seen = !isFrontierNear(
@@ -1014,7 +1088,8 @@ void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
 			    (late   ? "given up"
 			     : seen ? "seen"
 			            : "reached") +
-			    ": accessing the GVG");
+			    " at (" + std::to_string(pose.x) + ", " +
+			    std::to_string(pose.y) + "): accessing the GVG");
 		endFrontierTravel(pose);
 		return;
 	}

@@ -50,6 +50,7 @@ bool unknown(float p)
 // [m] clearance of the sight line from the goal to its frontier: a gap
 // narrower than twice this is no way on (0.7 m doors pass).
 constexpr double kSightClearance = 0.2;
+constexpr double kTargetReach = 0.3;  // [m] pathTo(): goal cells this near
 
 struct TCells
 {
@@ -162,10 +163,13 @@ bool isFrontierNear(
 	return false;
 }
 
-std::optional<TFrontierPath> nearestFrontier(
+namespace
+{
+// The nearest frontier (no target) or the path to a target point.
+std::optional<TFrontierPath> planPath(
     const COpenSpaceMapper& seen, const TPoint2D& robot,
     const TFrontierOptions& o, double freeProbability,
-    const std::vector<TPoint2D>& forget)
+    const std::vector<TPoint2D>& forget, const std::optional<TPoint2D>& target)
 {
 	const auto& g = seen.grid();
 	const double res = g.getResolution();
@@ -192,7 +196,7 @@ std::optional<TFrontierPath> nearestFrontier(
 	}
 	cv::Mat1b kept = cv::Mat1b::zeros(c.H, c.W);
 	bool any = false;
-	for (int y = 0; y < c.H; y++)
+	for (int y = 0; y < c.H && !target; y++)
 		for (int x = 0; x < c.W; x++)
 			if (keep[labels(y, x)])
 			{
@@ -206,7 +210,7 @@ std::optional<TFrontierPath> nearestFrontier(
 					any = true;
 				}
 			}
-	if (!any)
+	if (!any && !target)
 		return std::nullopt;
 
 	// Cells the robot may drive through, and the goals near the frontier.
@@ -254,8 +258,9 @@ std::optional<TFrontierPath> nearestFrontier(
 		if (d > cost[i])
 			continue;
 		const int x = i % c.W, y = i / c.W;
-		if (toFrontier(y, x) <= near &&
-		    seesFrontier(kept, toNotFree, x, y, near, wide))
+		if (target ? (centre(x, y) - *target).norm() <= kTargetReach
+		           : toFrontier(y, x) <= near &&
+		                 seesFrontier(kept, toNotFree, x, y, near, wide))
 		{
 			goal = i;
 			break;
@@ -294,6 +299,11 @@ std::optional<TFrontierPath> nearestFrontier(
 		out.path.push_back(cells.back());
 	for (size_t i = 1; i < cells.size(); i++)
 		out.length += (cells[i] - cells[i - 1]).norm();
+	if (target)
+	{
+		out.frontier = *target;
+		return out;
+	}
 	// The frontier cell nearest the goal.
 	const int gx = goal % c.W, gy = goal / c.W;
 	const int r = static_cast<int>(std::ceil(near)) + 1;
@@ -307,6 +317,23 @@ std::optional<TFrontierPath> nearestFrontier(
 				out.frontier = centre(x, y);
 			}
 	return out;
+}
+
+}  // namespace
+
+std::optional<TFrontierPath> nearestFrontier(
+    const COpenSpaceMapper& seen, const TPoint2D& robot,
+    const TFrontierOptions& o, double freeProbability,
+    const std::vector<TPoint2D>& forget)
+{
+	return planPath(seen, robot, o, freeProbability, forget, std::nullopt);
+}
+
+std::optional<TFrontierPath> pathTo(
+    const COpenSpaceMapper& seen, const TPoint2D& robot, const TPoint2D& target,
+    const TFrontierOptions& o, double freeProbability)
+{
+	return planPath(seen, robot, o, freeProbability, {}, target);
 }
 
 }  // namespace gvgmap::gvg

@@ -252,6 +252,17 @@ private:
 	bool startFrontierTravel(const mrpt::math::TPose2D& pose);
 	/** The end: nothing left to explore (or nothing reachable). */
 	void stop();
+	/** The bearing near an exit of `node` along which the seen free space
+	 * goes on beyond twice its clearance plus 1 m (a corridor), away from
+	 * its other exits; nullopt if none. */
+	std::optional<double> corridorOf(uint32_t node, int exit) const;
+	/** An exit given up with a corridor beyond it, driven into once more
+	 * along the seen free space (frontier mode to a point in it). */
+	bool startExitRetry(const mrpt::math::TPose2D& pose);
+	bool m_retry = false;        //!< the frontier trip is such a retry
+	bool m_retryPassed = false;  //!< it passed the exit's node
+	double m_retryBearing = 0;   //!< [rad] the corridor's direction
+	std::set<std::pair<uint32_t, int>> m_retriedExits;
 	void frontierStep(const mrpt::math::TPose2D& pose, double& v, double& w);
 	void endFrontierTravel(const mrpt::math::TPose2D& pose);
 	mrpt::math::TPose2D m_odometry{0, 0, 0};

@@ -59,6 +59,13 @@ std::optional<TFrontierPath> nearestFrontier(
     const TFrontierOptions& o, double freeProbability,
     const std::vector<mrpt::math::TPoint2D>& forget);
 
+/** The path over the same cells to one within 0.3 m of `target`
+ * (frontier = target); nullopt if there is none. */
+std::optional<TFrontierPath> pathTo(
+    const COpenSpaceMapper& seen, const mrpt::math::TPoint2D& robot,
+    const mrpt::math::TPoint2D& target, const TFrontierOptions& o,
+    double freeProbability);
+
 /** Whether p is still a frontier: a free cell within `radius` of it has a
  * never-observed neighbour. */
 bool isFrontierNear(
