@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 #include <gvgmap/gvg/frontiers.h>
-#include <mrpt/poses/CPose2D.h>
 #include <syntheticScan.h>
 
 #include <cmath>
@@ -12,19 +11,11 @@ using mrpt::math::TPose2D;
 
 namespace
 {
+// The scan seen from `robot` (world frame) in the world `walls`.
 mrpt::obs::CObservation2DRangeScan scanFrom(
     const std::vector<TWall>& walls, const TPose2D& robot)
 {
-	const mrpt::poses::CPose2D r(robot);
-	std::vector<TWall> local;
-	for (const auto& w : walls)
-	{
-		TWall l;
-		r.inverseComposePoint(w.a.x, w.a.y, l.a.x, l.a.y);
-		r.inverseComposePoint(w.b.x, w.b.y, l.b.x, l.b.y);
-		local.push_back(l);
-	}
-	return test::castScan(local);
+	return test::castScan(test::wallsInRobotFrame(walls, robot));
 }
 
 void lookRound(

@@ -31,16 +31,7 @@ std::vector<TWall> hall(bool pillar)
 mrpt::obs::CObservation2DRangeScan scanFrom(
     const std::vector<TWall>& walls, const TPose2D& robot)
 {
-	const mrpt::poses::CPose2D r(robot);
-	std::vector<TWall> local;
-	for (const auto& w : walls)
-	{
-		TWall l;
-		r.inverseComposePoint(w.a.x, w.a.y, l.a.x, l.a.y);
-		r.inverseComposePoint(w.b.x, w.b.y, l.b.x, l.b.y);
-		local.push_back(l);
-	}
-	return test::castScan(local);
+	return test::castScan(test::wallsInRobotFrame(walls, robot));
 }
 
 gvg::TMeetPoint node(uint32_t id, double x, double y, laser::TMeetPointType t)
