@@ -144,6 +144,8 @@ constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip
 constexpr double kDropFreeRun = 1.0;    // [m] see stop()
 constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
 constexpr double kRetryMaxPath = 15.0;  // [m] idem
+constexpr size_t kTravelWindow = 200;   // path points searched ahead
+constexpr size_t kFrontierWindow = 50;
 const double kDropCone =
     mrpt::DEG2RAD(60.0);  //
                           // obstacle points kept while accessing
@@ -829,6 +831,40 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	}
 }
 
+namespace
+{
+struct TPathPursuit
+{
+	size_t nearest = 0;  //!< path point nearest to the robot
+	double distance = std::numeric_limits<double>::infinity();  //!< to it
+	size_t target = 0;  //!< the point `lookahead` beyond it
+	double ahead = 0;   //!< path length from nearest to target [m]
+};
+
+// Searched forwards from `from`, within `window` points (a path may pass
+// the same place twice).
+TPathPursuit pursuePath(
+    const std::vector<TPoint2D>& path, size_t from, size_t window,
+    const TPoint2D& here, double lookahead)
+{
+	TPathPursuit r;
+	r.nearest = from;
+	for (size_t i = from; i < path.size() && i < from + window; i++)
+		if ((path[i] - here).norm() < r.distance)
+		{
+			r.distance = (path[i] - here).norm();
+			r.nearest = i;
+		}
+	r.target = r.nearest;
+	while (r.target + 1 < path.size() && r.ahead < lookahead)
+	{
+		r.ahead += (path[r.target + 1] - path[r.target]).norm();
+		r.target++;
+	}
+	return r;
+}
+}  // namespace
+
 void CGvgExplorer::checkProgress(const TPose2D& pose)
 {
 	const TPoint2D here(pose.x, pose.y);
@@ -1094,25 +1130,11 @@ void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
 		return;
 	}
 	// Pure pursuit of the path point `lookahead` beyond the nearest one.
-	size_t k = m_frontierIndex;
-	double best = std::numeric_limits<double>::infinity();
-	for (size_t i = m_frontierIndex;
-	     i < path.size() && i < m_frontierIndex + 50; i++)
-		if ((path[i] - here).norm() < best)
-		{
-			best = (path[i] - here).norm();
-			k = i;
-		}
-	m_frontierIndex = k;
-	size_t j = k;
-	double ahead = 0;
-	while (j + 1 < path.size() && ahead < m_opts.lookahead)
-	{
-		ahead += (path[j + 1] - path[j]).norm();
-		j++;
-	}
+	const auto at = pursuePath(
+	    path, m_frontierIndex, kFrontierWindow, here, m_opts.lookahead);
+	m_frontierIndex = at.nearest;
 	const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-	const TPoint2D d = path[j] - here;
+	const TPoint2D d = path[at.target] - here;
 	steerTowards({c * d.x + s * d.y, -s * d.x + c * d.y}, m_opts, v, w);
 }
 
@@ -1120,30 +1142,16 @@ std::optional<TPoint2D> CGvgExplorer::travelTarget(const TPose2D& pose)
 {
 	// The path point `lookahead` beyond the nearest one (searched forwards:
 	// the path may pass here twice); none near: the robot has left it.
-	const TPoint2D here(pose.x, pose.y);
-	double best = std::numeric_limits<double>::infinity();
-	size_t k = m_travelIndex;
-	for (size_t i = m_travelIndex;
-	     i < m_travelPath.size() && i < m_travelIndex + 200; i++)
-		if ((m_travelPath[i] - here).norm() < best)
-		{
-			best = (m_travelPath[i] - here).norm();
-			k = i;
-		}
-	m_travelIndex = k;
-	double ahead = 0;
-	size_t j = k;
-	while (j + 1 < m_travelPath.size() && ahead < m_opts.lookahead)
-	{
-		ahead += (m_travelPath[j + 1] - m_travelPath[j]).norm();
-		j++;
-	}
-	if (best > kPathLost || ahead < 0.1)
+	const auto at = pursuePath(
+	    m_travelPath, m_travelIndex, kTravelWindow, {pose.x, pose.y},
+	    m_opts.lookahead);
+	m_travelIndex = at.nearest;
+	if (at.distance > kPathLost || at.ahead < 0.1)
 	{
 		m_travelPath.clear();  // off it, or at its end: the GVG again
 		return std::nullopt;
 	}
-	return m_travelPath[j];
+	return m_travelPath[at.target];
 }
 
 double safeSpeed(

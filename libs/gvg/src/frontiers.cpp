@@ -54,32 +54,47 @@ constexpr double kTargetReach = 0.3;  // [m] pathTo(): goal cells this near
 
 struct TCells
 {
+	int ox = 0, oy = 0;  //!< grid cell of (0, 0)
 	int W = 0, H = 0;
 	cv::Mat1b free, frontier;
 };
 
-TCells classify(const COpenSpaceMapper& seen, double freeProbability)
+/** Free and frontier cells of the grid cells [x0, x1] x [y0, y1] grown by
+ * two cells (the rules need the neighbours' neighbours), clipped to the
+ * grid. */
+TCells classify(
+    const COpenSpaceMapper& seen, double freeProbability, int x0, int y0,
+    int x1, int y1)
 {
 	const auto& g = seen.grid();
 	TCells c;
-	c.W = static_cast<int>(g.getSizeX());
-	c.H = static_cast<int>(g.getSizeY());
+	c.ox = std::max(0, x0 - 2);
+	c.oy = std::max(0, y0 - 2);
+	c.W = std::min(static_cast<int>(g.getSizeX()) - 1, x1 + 2) - c.ox + 1;
+	c.H = std::min(static_cast<int>(g.getSizeY()) - 1, y1 + 2) - c.oy + 1;
+	if (c.W <= 0 || c.H <= 0)
+	{
+		c.W = c.H = 0;
+		return c;
+	}
 	// getCell() is the probability of being free (MRPT's convention).
 	const float freeAbove = static_cast<float>(1.0 - freeProbability);
 	c.free = cv::Mat1b::zeros(c.H, c.W);
 	c.frontier = cv::Mat1b::zeros(c.H, c.W);
 	cv::Mat1b wall = cv::Mat1b::zeros(c.H, c.W);
 	const double res = g.getResolution();
+	const auto cell = [&](int x, int y)
+	{ return g.getCell(x + c.ox, y + c.oy); };
 	// A cell with a return is not free, whatever the rays through it say
 	// (table legs, thin walls seen edge-on).
 	for (int y = 0; y < c.H; y++)
 		for (int x = 0; x < c.W; x++)
 		{
 			if (seen.isWall(
-			        g.getXMin() + (x + 0.5) * res,
-			        g.getYMin() + (y + 0.5) * res))
+			        g.getXMin() + (x + c.ox + 0.5) * res,
+			        g.getYMin() + (y + c.oy + 0.5) * res))
 				wall(y, x) = 255;
-			else if (g.getCell(x, y) > freeAbove)
+			else if (cell(x, y) > freeAbove)
 				c.free(y, x) = 255;
 		}
 	// Walls seen at grazing angles have holes of a cell or two: the space
@@ -88,7 +103,7 @@ TCells classify(const COpenSpaceMapper& seen, double freeProbability)
 	cv::Mat1b nearWall;
 	cv::dilate(wall, nearWall, cv::Mat1b::ones(3, 3));
 	const auto open = [&](int x, int y)
-	{ return unknown(g.getCell(x, y)) && !nearWall(y, x); };
+	{ return unknown(cell(x, y)) && !nearWall(y, x); };
 	for (int y = 1; y + 1 < c.H; y++)
 		for (int x = 1; x + 1 < c.W; x++)
 			if (c.free(y, x) && !nearWall(y, x) &&
@@ -97,6 +112,7 @@ TCells classify(const COpenSpaceMapper& seen, double freeProbability)
 				c.frontier(y, x) = 255;
 	return c;
 }
+
 // Whether a kept frontier cell within `r` cells of (x, y) is in sight over
 // free cells wide enough for the robot (`wide` cells from anything not
 // free, except on the last `wide` + 1 cells before the frontier, which
@@ -134,31 +150,15 @@ bool isFrontierNear(
     double freeProbability)
 {
 	const auto& g = seen.grid();
-	const float freeAbove = static_cast<float>(1.0 - freeProbability);
 	const int cx = g.x2idx(static_cast<float>(p.x));
 	const int cy = g.y2idx(static_cast<float>(p.y));
 	const int r = static_cast<int>(std::ceil(radius / g.getResolution()));
-	const int W = static_cast<int>(g.getSizeX());
-	const int H = static_cast<int>(g.getSizeY());
-	const double res = g.getResolution();
-	// The rules of classify(), on the window only.
-	const auto nearWall = [&](int x, int y)
-	{
-		for (int j = -1; j <= 1; j++)
-			for (int i = -1; i <= 1; i++)
-				if (seen.isWall(
-				        g.getXMin() + (x + i + 0.5) * res,
-				        g.getYMin() + (y + j + 0.5) * res))
-					return true;
-		return false;
-	};
-	const auto open = [&](int x, int y)
-	{ return unknown(g.getCell(x, y)) && !nearWall(x, y); };
-	for (int y = std::max(1, cy - r); y <= std::min(H - 2, cy + r); y++)
-		for (int x = std::max(1, cx - r); x <= std::min(W - 2, cx + r); x++)
-			if (g.getCell(x, y) > freeAbove && !nearWall(x, y) &&
-			    (open(x + 1, y) || open(x - 1, y) || open(x, y + 1) ||
-			     open(x, y - 1)))
+	const TCells c =
+	    classify(seen, freeProbability, cx - r, cy - r, cx + r, cy + r);
+	for (int y = 0; y < c.H; y++)
+		for (int x = 0; x < c.W; x++)
+			if (c.frontier(y, x) && std::abs(x + c.ox - cx) <= r &&
+			    std::abs(y + c.oy - cy) <= r)
 				return true;
 	return false;
 }
@@ -173,7 +173,9 @@ std::optional<TFrontierPath> planPath(
 {
 	const auto& g = seen.grid();
 	const double res = g.getResolution();
-	TCells c = classify(seen, freeProbability);
+	TCells c = classify(
+	    seen, freeProbability, 0, 0, static_cast<int>(g.getSizeX()) - 1,
+	    static_cast<int>(g.getSizeY()) - 1);
 	if (c.W < 3 || c.H < 3)
 		return std::nullopt;
 	const auto centre = [&](int x, int y)
