@@ -32,6 +32,7 @@ void TExplorerOptions::loadFromConfigFile(
 	segmentation.loadFromConfigFile(c, "segmentation");
 	localGvg.loadFromConfigFile(c, "local_gvg");
 	heading.loadFromConfigFile(c, "heading_correction");
+	scanMatching.loadFromConfigFile(c, "scan_matching");
 	openSpaces.loadFromConfigFile(c, "open_spaces");
 	frontiers.loadFromConfigFile(c, "frontiers");
 	MRPT_LOAD_CONFIG_VAR(max_v, double, c, s);
@@ -67,6 +68,7 @@ void TExplorerOptions::saveToConfigFile(
 	segmentation.saveToConfigFile(c, "segmentation");
 	localGvg.saveToConfigFile(c, "local_gvg");
 	heading.saveToConfigFile(c, "heading_correction");
+	scanMatching.saveToConfigFile(c, "scan_matching");
 	openSpaces.saveToConfigFile(c, "open_spaces");
 	frontiers.saveToConfigFile(c, "frontiers");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_v, "[m/s] exploration speed");
@@ -356,7 +358,10 @@ std::optional<TPoint2D> gvgTarget(
 }
 
 CGvgExplorer::CGvgExplorer(const TExplorerOptions& o)
-    : m_opts(o), m_headingCorrection(o.heading), m_openSpaces(o.openSpaces)
+    : m_opts(o),
+      m_headingCorrection(o.heading),
+      m_scanMatcher(o.scanMatching),
+      m_openSpaces(o.openSpaces)
 {
 }
 
@@ -1254,7 +1259,24 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 	m_time = in.time;
 	if (in.scan)
 		m_odometry = m_headingCorrection.update(*in.scan, in.odometry);
-	const TPose2D pose = m_correction + m_odometry;
+	TPose2D pose = m_correction + m_odometry;
+	if (in.scan && m_scanMatcher.due(pose))
+	{
+		// The walls seen so far pull the pose back where the odometry's
+		// translation drifted; the correction is kept in m_correction.
+		const auto fs = laser::filterScan(*in.scan, m_opts.filter);
+		const TPose2D matched = m_scanMatcher.update(
+		    fs, laser::segmentScan(fs, m_opts.segmentation), pose);
+		if (matched.x != pose.x || matched.y != pose.y ||
+		    matched.phi != pose.phi)
+		{
+			m_correction =
+			    (mrpt::poses::CPose2D(matched) +
+			     (mrpt::poses::CPose2D() - mrpt::poses::CPose2D(m_odometry)))
+			        .asTPose();
+			pose = m_correction + m_odometry;
+		}
+	}
 	if (!m_path.empty())
 	{
 		const double d =

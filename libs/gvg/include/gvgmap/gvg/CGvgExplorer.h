@@ -23,6 +23,7 @@
 #include <gvgmap/gvg/frontiers.h>
 #include <gvgmap/gvg/localGvg.h>
 #include <gvgmap/gvg/openSpaces.h>
+#include <gvgmap/laser/CScanMatcher.h>
 #include <gvgmap/laser/CWallHeading.h>
 #include <gvgmap/laser/scanFilter.h>
 #include <gvgmap/laser/segmentation.h>
@@ -42,13 +43,14 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	laser::TScanFilterOptions filter;
 	laser::TSegmentationOptions segmentation;
 	TLocalGvgOptions localGvg;
-	laser::TWallHeadingOptions heading;  //!< [heading_correction]
-	TOpenSpaceOptions openSpaces;        //!< [open_spaces]
-	TFrontierOptions frontiers;          //!< [frontiers]
-	double max_v = 0.5;                  //!< [m/s]
-	double max_w = 1.0;                  //!< [rad/s]
-	double lookahead = 0.7;              //!< [m] along the local GVG
-	double arrive_distance = 0.25;       //!< [m] at a meet-point
+	laser::TWallHeadingOptions heading;       //!< [heading_correction]
+	laser::TScanMatcherOptions scanMatching;  //!< [scan_matching]
+	TOpenSpaceOptions openSpaces;             //!< [open_spaces]
+	TFrontierOptions frontiers;               //!< [frontiers]
+	double max_v = 0.5;                       //!< [m/s]
+	double max_w = 1.0;                       //!< [rad/s]
+	double lookahead = 0.7;                   //!< [m] along the local GVG
+	double arrive_distance = 0.25;            //!< [m] at a meet-point
 	double leave_distance = 1.0;  //!< [m] the node just left is ignored nearer
 	double same_node_distance = 1.2;  //!< [m] re-visit gate (odometry)
 	/** [m] error of a meet-point position seen on a re-visit: the position
@@ -229,6 +231,7 @@ private:
 	mrpt::math::TPose2D m_correction{0, 0, 0};
 	/** The odometry with its heading drift removed with the walls. */
 	laser::CWallHeading m_headingCorrection;
+	laser::CScanMatcher m_scanMatcher;  //!< the translation drift
 	/** The free space seen so far, for the extent of open spaces. */
 	COpenSpaceMapper m_openSpaces;
 	/** Frontier travel (mode "frontier"): no exit is left but unseen
