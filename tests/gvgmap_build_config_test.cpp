@@ -18,7 +18,8 @@ namespace
 const std::set<std::string> kNotAppOptions = {
     "gridVoronoi.cpp", "referenceGrid.cpp", "referenceEval.cpp",
     // gvgmap-explore's options (config-ini/gvgmap-explore.ini)
-    "CGvgExplorer.cpp", "CWallHeading.cpp", "frontiers.cpp"};
+    "CGvgExplorer.cpp", "CWallHeading.cpp", "CScanMatcher.cpp",
+    "frontiers.cpp"};
 
 /** Every key name the loadFromConfigFile() of the library sources read
  * (MRPT_LOAD_CONFIG_VAR, ..._DEGREES, c.read_xxx(section, "key")). */
