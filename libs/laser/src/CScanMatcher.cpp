@@ -1,11 +1,11 @@
 #include <gvgmap/laser/CScanMatcher.h>
 #include <mrpt/config/CConfigFileBase.h>
-#include <mrpt/core/bits_math.h>
 #include <mrpt/core/exceptions.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <nanoflann.hpp>
+#include <unordered_map>
 
 namespace gvgmap::laser
 {
@@ -66,7 +66,7 @@ void TScanMatcherOptions::saveToConfigFile(
 }
 
 // The map: returns (map frame), the unit normal of the wall each lies on
-// (zero when unknown: a lone return), a cell index, and a kd-tree.
+// (its segment's line), a cell index, and a kd-tree.
 struct CScanMatcher::TMap
 {
 	std::vector<TPoint2D> pts;
@@ -124,29 +124,31 @@ size_t CScanMatcher::mapSize() const
 	return m_map->pts.size();
 }
 
+void CScanMatcher::sinceKeyframe(
+    const TPose2D& pred, double& driven, double& turned) const
+{
+	driven = turned = 0;
+	if (!m_hasKeyframe)
+		return;
+	driven = std::hypot(pred.x - m_lastKeyframe.x, pred.y - m_lastKeyframe.y);
+	turned = std::abs(mrpt::math::wrapToPi(pred.phi - m_lastKeyframe.phi));
+}
+
 bool CScanMatcher::due(const TPose2D& pred) const
 {
 	if (!m_opts.enabled)
 		return false;
-	if (!m_hasKeyframe)
-		return true;
-	return std::hypot(pred.x - m_lastKeyframe.x, pred.y - m_lastKeyframe.y) >=
-	           m_opts.keyframe_distance ||
-	       std::abs(mrpt::math::wrapToPi(pred.phi - m_lastKeyframe.phi)) >=
-	           mrpt::DEG2RAD(m_opts.keyframe_deg);
+	double driven, turned;
+	sinceKeyframe(pred, driven, turned);
+	return !m_hasKeyframe || driven >= m_opts.keyframe_distance ||
+	       turned >= mrpt::DEG2RAD(m_opts.keyframe_deg);
 }
 
 TPose2D CScanMatcher::update(
     const TFilteredScan& scan, const TSegmentation& seg, const TPose2D& pred)
 {
-	const double driven =
-	    m_hasKeyframe
-	        ? std::hypot(pred.x - m_lastKeyframe.x, pred.y - m_lastKeyframe.y)
-	        : 0;
-	const double turned =
-	    m_hasKeyframe
-	        ? std::abs(mrpt::math::wrapToPi(pred.phi - m_lastKeyframe.phi))
-	        : 0;
+	double driven, turned;
+	sinceKeyframe(pred, driven, turned);
 	std::vector<TPoint2D> pts;
 	pts.reserve(scan.points.size());
 	for (const auto& p : scan.points)
@@ -213,8 +215,6 @@ bool CScanMatcher::match(
 			if (k < 0)
 				continue;
 			const TPoint2D& n = M.normals[k];
-			if (n.x == 0 && n.y == 0)
-				continue;
 			const TPoint2D& m = M.pts[k];
 			const double r = n.x * (q.x - m.x) + n.y * (q.y - m.y);
 			if (std::abs(r) > gate)

@@ -4,7 +4,7 @@
 #include <gvgmap/laser/CScanMatcher.h>
 #include <gvgmap/laser/segmentation.h>
 
-#include "../../../tests/support/syntheticScan.h"
+#include <syntheticScan.h>
 
 using gvgmap::laser::CScanMatcher;
 using gvgmap::laser::TScanMatcherOptions;

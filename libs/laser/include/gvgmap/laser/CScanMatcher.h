@@ -23,7 +23,6 @@
 #include <mrpt/math/TPose2D.h>
 
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 namespace gvgmap::laser
@@ -84,6 +83,8 @@ public:
 	struct TMap;  // the returns, their normals and the kd-tree
 
 private:
+	void sinceKeyframe(
+	    const mrpt::math::TPose2D& pred, double& driven, double& turned) const;
 	bool match(
 	    const std::vector<mrpt::math::TPoint2D>& pts,
 	    const mrpt::math::TPose2D& predicted, double driven, double turned,
