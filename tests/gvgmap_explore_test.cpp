@@ -165,8 +165,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 	EXPECT_GE(j["precision"].get<double>(), 0.9);  // measured: 1.00
 	EXPECT_GE(j["recall"].get<double>(), 0.75);    // measured: 0.82
 
-	// Intel: the mean of three seeds (single runs swing between 0.45 and
-	// 0.87 precision with the start).
+	// Intel: the mean of three seeds (single runs swing with the start).
 	double p = 0, r = 0;
 	for (const std::string seed : {"1", "2", "3"})
 	{
@@ -178,17 +177,24 @@ TEST(gvgmap_explore, realBuildingMaps)
 		p += in["eval"]["junctions"]["precision"].get<double>() / 3;
 		r += in["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
-	EXPECT_GE(p, 0.65);  // measured: 0.73
-	EXPECT_GE(r, 0.42);  // measured: 0.49
+	EXPECT_GE(p, 0.85);  // measured: 0.93
+	EXPECT_GE(r, 0.52);  // measured: 0.59
 
-	// Clutter: the robot ends stuck among chairs (see README), but it
-	// never collides and the frontiers took it beyond its start pocket
-	// (12 % coverage without them).
-	const auto fu = explore(
-	    maps + "lab_intel_furnitures.png",
-	    {"--resolution", "0.05", "--max-time", "1500"}, -1);
-	EXPECT_EQ(fu["collisions"].get<int>(), 0);
-	EXPECT_GT(fu["coverage"].get<double>(), 0.6);  // measured: 0.72
+	// Clutter: the robot ends stuck among chairs (see README), sooner or
+	// later with the start, but it never collides and the frontiers took
+	// it beyond its start pocket (12 % coverage without them).
+	double coverage = 0;
+	for (const std::string seed : {"1", "2", "3"})
+	{
+		const auto fu = explore(
+		    maps + "lab_intel_furnitures.png",
+		    {"--resolution", "0.05", "--max-time", "1500", "--seed", seed},
+		    -1);
+		EXPECT_EQ(fu["collisions"].get<int>(), 0) << "seed " << seed;
+		EXPECT_GT(fu["coverage"].get<double>(), 0.2) << "seed " << seed;
+		coverage += fu["coverage"].get<double>() / 3;
+	}
+	EXPECT_GT(coverage, 0.5);  // measured: 0.59 (0.27, 0.71, 0.79)
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

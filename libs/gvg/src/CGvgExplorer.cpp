@@ -35,6 +35,7 @@ void TExplorerOptions::loadFromConfigFile(
 	scanMatching.loadFromConfigFile(c, "scan_matching");
 	openSpaces.loadFromConfigFile(c, "open_spaces");
 	frontiers.loadFromConfigFile(c, "frontiers");
+	layout.loadFromConfigFile(c, "layout");
 	MRPT_LOAD_CONFIG_VAR(max_v, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_w, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(lookahead, double, c, s);
@@ -71,6 +72,7 @@ void TExplorerOptions::saveToConfigFile(
 	scanMatching.saveToConfigFile(c, "scan_matching");
 	openSpaces.saveToConfigFile(c, "open_spaces");
 	frontiers.saveToConfigFile(c, "frontiers");
+	layout.saveToConfigFile(c, "layout");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_v, "[m/s] exploration speed");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_w, "[rad/s] turn rate limit");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(lookahead, "[m] pursuit point along the GVG");
@@ -143,6 +145,7 @@ constexpr double kCreepSpeed = 0.1;  // [m/s] safe speed below: nearly blocked
 constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
 constexpr double kStuckTime = 60;       // [s]
 constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip
+constexpr int kGoalFailures = 3;        // trips to a node arriving elsewhere
 constexpr double kDropFreeRun = 1.0;    // [m] see stop()
 constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
 constexpr double kRetryMaxPath = 15.0;  // [m] idem
@@ -521,13 +524,15 @@ std::vector<double> CGvgExplorer::exitsOf(
 	return exits;
 }
 
-double CGvgExplorer::refineHeading(uint32_t node, double delta) const
+double CGvgExplorer::refineHeading(
+    uint32_t node, double delta, double range) const
 {
 	const auto it = m_nodeWalls.find(node);
 	if (it == m_nodeWalls.end())
 		return delta;
-	// Coarse: the rotation within +-kWallSearch of the guess that lines up
-	// the most wall length (spinning in place in a hall can cost 10 deg).
+	const double guess = delta;
+	// Coarse: the rotation within +-range of the guess that lines up the
+	// most wall length (spinning in place in a hall can cost 10 deg).
 	auto alignedLength = [&](double d)
 	{
 		double total = 0;
@@ -538,7 +543,7 @@ double CGvgExplorer::refineHeading(uint32_t node, double delta) const
 		return total;
 	};
 	double bestDelta = delta, bestLength = alignedLength(delta);
-	for (double d = -kWallSearch; d <= kWallSearch; d += kWallCoarse)
+	for (double d = -range; d <= range; d += kWallCoarse)
 	{
 		const double l = alignedLength(delta + d);
 		if (l > bestLength + 1e-9)
@@ -575,10 +580,10 @@ double CGvgExplorer::refineHeading(uint32_t node, double delta) const
 			}
 		}
 		if (weight < kMinWallWeight)
-			return delta;
+			break;
 		delta += sum / weight;
 	}
-	return delta;
+	return std::clamp(delta, guess - range, guess + range);
 }
 
 void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
@@ -600,6 +605,21 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 				logger(
 				    "edge " + std::to_string(m_plannedEdge) +
 				    " not followed twice: avoided");
+		}
+		if (id != expected && m_goal >= 0 &&
+		    ++m_goalFailures[m_goal] >= kGoalFailures)
+		{
+			// Its exits are left to the frontier search.
+			auto& g = m_graph.nodes[m_goal];
+			for (size_t k = 0; k < g.exits.size(); k++)
+				if (!g.exits[k].explored)
+					m_avoidExits.insert(
+					    {static_cast<uint32_t>(m_goal), static_cast<int>(k)});
+			if (logger)
+				logger(
+				    "node " + std::to_string(m_goal) + " not reached " +
+				    std::to_string(kGoalFailures) +
+				    " times: its exits given up");
 		}
 	}
 	m_plannedEdge = -1;
@@ -626,7 +646,20 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 				n++;
 			}
 		}
-		const double delta = refineHeading(id, n >= 2 ? sum / n : 0.0);
+		// How far the heading can be off the node's frame: not at all with
+		// the building's axis (the Manhattan option: no error adds up), else
+		// the drift since the last fix. A wider search lines up the wrong
+		// walls (ragged ones, angled cupboards) by chance.
+		const double sOdoHeading =
+		    m_headingCorrection.absoluteHeadingSigma().value_or(mrpt::DEG2RAD(
+		        0.1 + m_opts.odometry_heading_drift_deg * m_sinceFix));
+		const double sNodeHeading =
+		    mrpt::DEG2RAD(m_opts.node_heading_sigma_deg);
+		const double range = std::clamp(
+		    3 * std::hypot(sOdoHeading, sNodeHeading), kWallCoarse,
+		    kWallSearch);
+		const double delta = refineHeading(
+		    id, std::clamp(n >= 2 ? sum / n : 0.0, -range, range), range);
 		frameDelta = delta;
 		const double cd = std::cos(delta), sd = std::sin(delta);
 		const TPose2D fullFix(
@@ -645,9 +678,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		const double k = gain(
 		    0.02 + m_opts.odometry_drift * m_sinceFix,
 		    m_opts.node_position_sigma);
-		const double kh = gain(
-		    mrpt::DEG2RAD(0.1 + m_opts.odometry_heading_drift_deg * m_sinceFix),
-		    mrpt::DEG2RAD(m_opts.node_heading_sigma_deg));
+		const double kh = gain(sOdoHeading, sNodeHeading);
 		const double dh = delta * kh;
 		const double ch = std::cos(dh), sh = std::sin(dh);
 		const TPoint2D target =
@@ -774,7 +805,13 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 			// Odometry-like uncertainty growing with the length driven.
 			e.relPose.mean = mrpt::poses::CPose2D(observed - f);
 			const double sxy = 0.05 + 0.02 * e.length;
-			const double syaw = mrpt::DEG2RAD(0.5 + 0.3 * e.length);
+			// Its heading: with the building's axis both ends' headings are
+			// absolute (a fraction of a degree); else it drifts with length.
+			const auto absolute = m_headingCorrection.absoluteHeadingSigma();
+			const double syaw =
+			    absolute
+			        ? std::sqrt(2.0) * std::max(*absolute, mrpt::DEG2RAD(0.2))
+			        : mrpt::DEG2RAD(0.5 + 0.3 * e.length);
 			e.relPose.cov.setZero();
 			e.relPose.cov(0, 0) = e.relPose.cov(1, 1) = sxy * sxy;
 			e.relPose.cov(2, 2) = syaw * syaw;
@@ -819,6 +856,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	leaveThrough(id, out);
 	m_plannedEdge =
 	    plan->edges.empty() ? -1 : static_cast<int>(plan->edges.front());
+	m_goal = plan->path.empty() ? -1 : static_cast<int>(plan->goal);
 	// A known edge is driven along its recorded path (the GVG alone may
 	// lead elsewhere at a junction the robot never recognised).
 	m_travelPath.clear();

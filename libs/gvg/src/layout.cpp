@@ -15,6 +15,12 @@ void TLayoutOptions::loadFromConfigFile(
     const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
 	MRPT_LOAD_CONFIG_VAR(max_iterations, int, c, s);
+	MRPT_LOAD_CONFIG_VAR(prior_sigma, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(prior_sigma_deg, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(robust_rounds, int, c, s);
+	MRPT_LOAD_CONFIG_VAR(robust_chi2, double, c, s);
+	ASSERT_GT_(prior_sigma_deg, 0.0);
+	ASSERT_GT_(robust_chi2, 0.0);
 	ASSERTMSG_(
 	    max_iterations >= 1, mrpt::format(
 	                             "[%s] max_iterations must be >= 1, got %d",
@@ -26,6 +32,16 @@ void TLayoutOptions::saveToConfigFile(
 {
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    max_iterations, "Levenberg-Marquardt iterations of the global layout");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    prior_sigma,
+	    "[m] each node held where the robot placed it, this loosely (0: off)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(prior_sigma_deg, "[deg] and its heading");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    robust_rounds,
+	    "reweighting rounds for edges off the consensus (0: none)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    robust_chi2,
+	    "squared Mahalanobis residual beyond which an edge is downweighted");
 }
 
 mrpt::poses::CPosePDFGaussianInf toInformationForm(
@@ -138,7 +154,8 @@ void optimizeLayout(TGvgGraph& g, const TLayoutOptions& opts)
 				if (in.forward)
 					numEdges++;
 
-		if (numEdges >= comp.size())  // has loops: not a tree
+		const bool priors = opts.prior_sigma > 0 && comp.size() > 1;
+		if (numEdges >= comp.size() || priors)  // loops, or priors
 		{
 			mrpt::graphs::CNetworkOfPoses2DInf pg;
 			pg.root = root;
@@ -153,12 +170,54 @@ void optimizeLayout(TGvgGraph& g, const TLayoutOptions& opts)
 						    e.from, e.to, toInformationForm(e.relPose));
 					}
 			}
+			if (priors)
+			{
+				// Each node where the robot placed it (its pose, corrected
+				// on-line), loosely: against the root, which stays put.
+				mrpt::poses::CPosePDFGaussianInf prior;
+				prior.cov_inv.setZero();
+				prior.cov_inv(0, 0) = prior.cov_inv(1, 1) =
+				    1.0 / (opts.prior_sigma * opts.prior_sigma);
+				prior.cov_inv(2, 2) =
+				    1.0 / std::pow(mrpt::DEG2RAD(opts.prior_sigma_deg), 2);
+				const mrpt::poses::CPose2D rootPose(g.nodes[root].pose);
+				for (const uint32_t n : comp)
+					if (n != root)
+					{
+						prior.mean =
+						    mrpt::poses::CPose2D(g.nodes[n].pose) - rootPose;
+						pg.insertEdge(root, n, prior);
+					}
+			}
 			mrpt::containers::yaml params = mrpt::containers::yaml::Map();
 			params["max_iterations"] =
 			    static_cast<uint64_t>(std::max(1, opts.max_iterations));
 			mrpt::graphslam::TResultInfoSpaLevMarq info;
 			mrpt::graphslam::optimize_graph_spa_levmarq(
 			    pg, info, nullptr, params);
+			// Iteratively reweighted: an edge far off the others' consensus
+			// (two nodes joined by a zero-length edge a metre apart) is
+			// downweighted (Huber-like) instead of bending the layout.
+			for (int round = 0; round < opts.robust_rounds; round++)
+			{
+				bool changed = false;
+				for (auto& [ft, edge] : pg.edges)
+				{
+					const auto d = pg.nodes.at(ft.second) -
+					               (pg.nodes.at(ft.first) + edge.mean);
+					const Eigen::Vector3d r(d.x(), d.y(), d.phi());
+					const double chi2 = r.dot(edge.cov_inv.asEigen() * r);
+					if (chi2 > opts.robust_chi2 * 1.01)
+					{
+						edge.cov_inv *= opts.robust_chi2 / chi2;
+						changed = true;
+					}
+				}
+				if (!changed)
+					break;
+				mrpt::graphslam::optimize_graph_spa_levmarq(
+				    pg, info, nullptr, params);
+			}
 			for (const uint32_t n : comp)
 				guess[n] = pg.nodes.at(n);
 		}

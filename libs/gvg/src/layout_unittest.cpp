@@ -258,3 +258,43 @@ TEST(GvgLayout, OptionsLoadAndValidate)
 	mrpt::config::CConfigFileMemory bad("[layout]\nmax_iterations = 0\n");
 	EXPECT_ANY_THROW(o.loadFromConfigFile(bad, "layout"));
 }
+
+// A robot that re-localises on-line placed the nodes of a 4 x 4 m square
+// right; the edges agree, but one zero-length edge (a node taken for
+// another) joins two nodes 4 m apart. The priors and the reweighting keep
+// the square; plain least squares bends it.
+TEST(GvgLayout, PriorsAndReweightingResistABadEdge)
+{
+	TGvgGraph g;
+	const std::vector<mrpt::math::TPose2D> square{
+	    {0, 0, 0}, {4, 0, M_PI / 2}, {4, 4, M_PI}, {0, 4, -M_PI / 2}};
+	for (const auto& p : square)
+		addNode(g, p);
+	for (uint32_t i = 0; i < 4; i++)
+		addEdge(
+		    g, i, (i + 1) % 4,
+		    CPose2D(square[(i + 1) % 4]) - CPose2D(square[i]), false, 0.13,
+		    mrpt::DEG2RAD(1.0));
+	addEdge(g, 1, 3, CPose2D(0, 0, M_PI), false, 0.05, mrpt::DEG2RAD(0.5));
+	auto worst = [&](const TGvgGraph& h)
+	{
+		double e = 0;
+		for (uint32_t i = 0; i < 4; i++)
+			e = std::max(
+			    e,
+			    (mapPose(h, i).translation() - CPose2D(square[i]).translation())
+			        .norm());
+		return e;
+	};
+	TGvgGraph plain = g;
+	gvgmap::gvg::optimizeLayout(plain);
+	EXPECT_GT(worst(plain), 1.0);
+	gvgmap::gvg::TLayoutOptions o;
+	o.prior_sigma = 0.3;
+	o.robust_rounds = 5;
+	gvgmap::gvg::optimizeLayout(g, o);
+	EXPECT_LT(worst(g), 0.25);
+	// The root stays put.
+	EXPECT_NEAR(mapPose(g, 0).x(), 0, 1e-9);
+	EXPECT_NEAR(mapPose(g, 0).y(), 0, 1e-9);
+}

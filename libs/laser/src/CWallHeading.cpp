@@ -25,6 +25,8 @@ void TWallHeadingOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(max_correction_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(wall_sigma_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(manhattan_tolerance_deg, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(manhattan_axis_length, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(manhattan_axis_share, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(odometry_rotation_noise, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(odometry_heading_noise_deg, double, c, s);
 	ASSERT_GT_(check_distance, 0.0);
@@ -59,6 +61,12 @@ void TWallHeadingOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    manhattan_tolerance_deg,
 	    "[deg] walls this near the building's axes give the heading (0: off)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    manhattan_axis_length,
+	    "[m] of walls seen before the building's axis is chosen");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    manhattan_axis_share,
+	    "share of them within 1 deg of their mode for it to be the axis");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    odometry_rotation_noise,
 	    "[rad/rad] odometry heading error per rotation (1 sigma)");
@@ -166,6 +174,66 @@ std::optional<std::pair<double, double>> axisHeading(
 	return std::make_pair(sum / weight, 1.0 / weight);
 }
 
+void TAxisVotes::add(const std::vector<TLineSegment>& walls, double phi)
+{
+	const double binWidth = M_PI / 2 / kBins;
+	for (const auto& w : walls)
+	{
+		// Direction modulo 90 deg, in [0, pi/2).
+		double a = std::fmod(direction(w) + phi, M_PI / 2);
+		if (a < 0)
+			a += M_PI / 2;
+		const int bin = std::min(kBins - 1, static_cast<int>(a / binWidth));
+		const double wgt = 1.0 / (w.cov(0, 0) + kThetaFloor2);
+		length[bin] += w.length();
+		weight[bin] += wgt;
+		weighted[bin] += wgt * (a - (bin + 0.5) * binWidth);
+		total += w.length();
+	}
+}
+
+std::optional<double> TAxisVotes::axis(double minLength, double minShare) const
+{
+	if (total < minLength || total <= 0)
+		return std::nullopt;
+	const double binWidth = M_PI / 2 / kBins;
+	const int half = 2;  // +-1 deg
+	int best = -1;
+	double bestLength = 0;
+	for (int i = 0; i < kBins; i++)
+	{
+		double l = 0;
+		for (int k = -half; k <= half; k++)
+			l += length[(i + k + kBins) % kBins];
+		if (l > bestLength)
+		{
+			bestLength = l;
+			best = i;
+		}
+	}
+	if (bestLength < minShare * total)
+		return std::nullopt;
+	// The weighted mean of the directions near the mode (offsets unwrapped
+	// across the 0 / 90 deg seam).
+	double sum = 0, wsum = 0;
+	for (int k = -half; k <= half; k++)
+	{
+		const int i = (best + k + kBins) % kBins;
+		sum += weighted[i] + weight[i] * (best + k + 0.5) * binWidth;
+		wsum += weight[i];
+	}
+	if (wsum <= 0)
+		return std::nullopt;
+	double a = sum / wsum;
+	// Into (-pi/4, pi/4].
+	a = std::fmod(a, M_PI / 2);
+	if (a < 0)
+		a += M_PI / 2;
+	if (a > M_PI / 4)
+		a -= M_PI / 2;
+	return a;
+}
+
 mrpt::math::TPose2D CWallHeading::update(
     const mrpt::obs::CObservation2DRangeScan& scan,
     const mrpt::math::TPose2D& odometry)
@@ -206,21 +274,14 @@ mrpt::math::TPose2D CWallHeading::update(
 	{
 		// Walls along the building's axes give the heading absolutely (no
 		// error adds up): they win when there are enough of them.
-		if (!m_axis && !walls.empty())
+		if (!m_axis)
 		{
-			// The walls' mean direction modulo 90 deg (angles times 4),
-			// weighed by their inverse variances.
-			double c4 = 0, s4 = 0;
-			for (const auto& w : walls)
-			{
-				const double a = 4 * (direction(w) + m_pose.phi());
-				const double wgt = 1.0 / (w.cov(0, 0) + kThetaFloor2);
-				c4 += wgt * std::cos(a);
-				s4 += wgt * std::sin(a);
-			}
-			m_axis = std::atan2(s4, c4) / 4;
+			m_axisVotes.add(walls, m_pose.phi());
+			m_axis = m_axisVotes.axis(
+			    m_opts.manhattan_axis_length, m_opts.manhattan_axis_share);
 		}
-		if (const auto a = axisHeading(walls, m_pose, *m_axis, m_opts))
+		if (const auto a = m_axis ? axisHeading(walls, m_pose, *m_axis, m_opts)
+		                          : std::nullopt)
 		{
 			d = a->first;
 			measured = a->second;

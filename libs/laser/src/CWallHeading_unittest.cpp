@@ -78,3 +78,28 @@ TEST(CWallHeading, axisHeadingPutsWallsOnTheBuildingsAxes)
 	o.min_matched_length = 10;
 	EXPECT_FALSE(axisHeading(walls, CPose2D(0, 0, 0), 0.0, o));
 }
+
+TEST(CWallHeading, axisVotesFindTheBuildingsAxisPastAngledWalls)
+{
+	// A room turned 2 deg, seen from a heading of 30 deg: walls along its
+	// axes (across the 0 / 90 deg seam: 88 and 178 deg) and angled
+	// cupboards at 51-61 deg, longer in the first scan than the walls.
+	const double axis = mrpt::DEG2RAD(-2.0), phi = mrpt::DEG2RAD(30.0);
+	auto along = [&](double deg, double len, double var)
+	{
+		const double a = mrpt::DEG2RAD(deg) - phi;
+		return wall(0, 0, len * std::cos(a), len * std::sin(a), var);
+	};
+	TAxisVotes v;
+	v.add(
+	    {along(51, 4.2, 1e-5), along(61, 3.3, 1e-5), along(88, 2, 1e-5)}, phi);
+	// Not enough walls seen yet.
+	EXPECT_FALSE(v.axis(20, 0.3));
+	for (int i = 0; i < 4; i++)
+		v.add({along(178.1, 3, 1e-6), along(87.9, 2, 1e-6)}, phi);
+	const auto a = v.axis(20, 0.3);
+	ASSERT_TRUE(a);
+	EXPECT_NEAR(*a, axis, mrpt::DEG2RAD(0.15));
+	// With most of the length elsewhere, no axis.
+	EXPECT_FALSE(v.axis(20, 0.9));
+}

@@ -135,7 +135,7 @@ TExploreResult runExploration(
 
 	gvg::TGvgGraph graph = explorer.graphWithOpenSpaces();
 	// Loop closures spread the drift over the loops (map.json: mapPose).
-	gvg::optimizeLayout(graph);
+	gvg::optimizeLayout(graph, exOpts.layout);
 	res.remainingPaths = graph.countUnexploredExits();
 	// The explorer stops when no unexplored exit is reachable; complete
 	// means none is left at all.

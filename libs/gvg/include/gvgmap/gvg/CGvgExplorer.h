@@ -21,6 +21,7 @@
 #include <gvgmap/gvg/IRobot.h>
 #include <gvgmap/gvg/TGvgGraph.h>
 #include <gvgmap/gvg/frontiers.h>
+#include <gvgmap/gvg/layout.h>
 #include <gvgmap/gvg/localGvg.h>
 #include <gvgmap/gvg/openSpaces.h>
 #include <gvgmap/laser/CScanMatcher.h>
@@ -43,7 +44,17 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	laser::TScanFilterOptions filter;
 	laser::TSegmentationOptions segmentation;
 	TLocalGvgOptions localGvg;
-	laser::TWallHeadingOptions heading;       //!< [heading_correction]
+	laser::TWallHeadingOptions heading;  //!< [heading_correction]
+	/** [layout] of the map written at the end: the nodes are also held where
+	 * the robot placed them (it re-localises on-line), and edges off the
+	 * consensus are downweighted */
+	TLayoutOptions layout = []
+	{
+		TLayoutOptions o;
+		o.prior_sigma = 0.3;
+		o.robust_rounds = 5;
+		return o;
+	}();
 	laser::TScanMatcherOptions scanMatching;  //!< [scan_matching]
 	TOpenSpaceOptions openSpaces;             //!< [open_spaces]
 	TFrontierOptions frontiers;               //!< [frontiers]
@@ -186,7 +197,12 @@ private:
 	std::optional<mrpt::math::TPoint2D> travelTarget(
 	    const mrpt::math::TPose2D& pose);
 	std::map<int, int> m_edgeFailures;  //!< edge -> arrivals elsewhere
-	std::set<uint32_t> m_avoidEdges;    //!< given up by the planner
+	int m_goal = -1;  //!< node the planner sends the robot to, -1 if none
+	/** goal node -> trips towards it that arrived elsewhere: a node the
+	 * robot passes without recognising it, with its edges recorded anew on
+	 * each pass, would draw it round forever */
+	std::map<int, int> m_goalFailures;
+	std::set<uint32_t> m_avoidEdges;  //!< given up by the planner
 	/** (node, exit) -> departures through another exit instead */
 	std::map<std::pair<int, int>, int> m_exitFailures;
 	std::set<std::pair<uint32_t, int>> m_avoidExits;  //!< given up
@@ -223,8 +239,9 @@ private:
 	using TWallDirections = std::vector<std::pair<double, double>>;
 	TWallDirections m_walls;
 	std::map<uint32_t, TWallDirections> m_nodeWalls;
-	/** Refines a heading correction (stored = current + delta) with walls. */
-	double refineHeading(uint32_t node, double delta) const;
+	/** Refines a heading correction (stored = current + delta) with walls,
+	 * within +-range of the guess `delta`. */
+	double refineHeading(uint32_t node, double delta, double range) const;
 	/** Composed before the odometry: re-localisation on known meet-points
 	 * (back at a node of the graph, the robot knows where it is, and the
 	 * node's exits give its heading). */

@@ -27,6 +27,16 @@ namespace gvgmap::gvg
 struct TLayoutOptions : public mrpt::config::CLoadableOptions
 {
 	int max_iterations = 100;  //!< Levenberg-Marquardt iterations (default 100)
+	/** [m] > 0: every node is also held, this loosely, where the robot
+	 * placed it (TMeetPoint::pose): for a robot that re-localises on-line
+	 * (gvgmap-explore), whose poses are better than the edges alone */
+	double prior_sigma = 0;
+	double prior_sigma_deg = 1;  //!< [deg] the same for its heading
+	/** Rounds of reweighting: an edge whose squared Mahalanobis residual
+	 * exceeds robust_chi2 has its information scaled by robust_chi2 / chi2
+	 * and the layout is solved again; 0 = plain least squares */
+	int robust_rounds = 0;
+	double robust_chi2 = 9;
 
 	void loadFromConfigFile(
 	    const mrpt::config::CConfigFileBase& c, const std::string& s) override;

@@ -21,6 +21,7 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose2D.h>
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -47,6 +48,13 @@ struct TWallHeadingOptions : public mrpt::config::CLoadableOptions
 	 * directly, with no error adding up; 0 turns it off (buildings whose
 	 * walls are not at right angles) */
 	double manhattan_tolerance_deg = 3.0;
+	/** [m] of walls seen before the building's axis is chosen (the mode of
+	 * their directions modulo 90 deg): one scan of a room with angled
+	 * cupboards can put it 9 deg off */
+	double manhattan_axis_length = 15;
+	/** share of those walls within 1 deg of the mode for it to be the axis
+	 * (less: no axis yet, the walls are only paired with each other) */
+	double manhattan_axis_share = 0.3;
 	/** Odometry heading noise (1 sigma, the simulator's defaults): per
 	 * rotation [rad/rad] and per metre driven [deg/m] */
 	double odometry_rotation_noise = 0.03;
@@ -82,6 +90,24 @@ std::optional<std::pair<double, double>> axisHeading(
     const std::vector<TLineSegment>& walls, const mrpt::poses::CPose2D& pose,
     double axis, const TWallHeadingOptions& o);
 
+/** Votes of wall directions modulo 90 deg (a 0.5 deg histogram): the
+ * building's axis is their mode, refined by the inverse-variance weighted
+ * mean of the directions within 1 deg of it. */
+struct TAxisVotes
+{
+	/** Adds the walls (robot frame) of a robot heading `phi` [rad]. */
+	void add(const std::vector<TLineSegment>& walls, double phi);
+	/** The axis [rad, in (-pi/4, pi/4]] once `minLength` metres of walls
+	 * voted and `minShare` of them lie within 1 deg of the mode. */
+	std::optional<double> axis(double minLength, double minShare) const;
+
+	static constexpr int kBins = 180;
+	double length[kBins] = {};    //!< [m] of walls per bin
+	double weight[kBins] = {};    //!< sum of inverse variances
+	double weighted[kBins] = {};  //!< ... times the offset from bin centre
+	double total = 0;             //!< [m] of walls
+};
+
 class CWallHeading
 {
 public:
@@ -97,6 +123,15 @@ public:
 	mrpt::math::TPose2D update(
 	    const mrpt::obs::CObservation2DRangeScan& scan,
 	    const mrpt::math::TPose2D& odometry);
+	/** The heading's standard deviation [rad] when it is absolute (the
+	 * Manhattan option has the building's axis: no error adds up), nullopt
+	 * when it is only relative to the walls in view. */
+	std::optional<double> absoluteHeadingSigma() const
+	{
+		if (!m_opts.enabled || m_opts.manhattan_tolerance_deg <= 0 || !m_axis)
+			return std::nullopt;
+		return std::sqrt(m_variance);
+	}
 	size_t accepted() const { return m_accepted; }
 	size_t rejected() const { return m_rejected; }
 
@@ -108,6 +143,7 @@ private:
 	mrpt::poses::CPose2D m_pose;      //!< corrected pose
 	double m_variance = 0;            //!< of its heading w.r.t. the map [rad^2]
 	std::optional<double> m_axis;     //!< the building's axis (odometry frame)
+	TAxisVotes m_axisVotes;           //!< until the axis is chosen
 	std::vector<TLineSegment> m_map;  //!< walls, corrected odometry frame
 	size_t m_accepted = 0, m_rejected = 0;
 };
