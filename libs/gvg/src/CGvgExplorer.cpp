@@ -606,7 +606,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 				    "edge " + std::to_string(m_plannedEdge) +
 				    " not followed twice: avoided");
 		}
-		if (id != expected && m_goal >= 0 &&
+		if (id != expected && static_cast<int>(expected) == m_goal &&
 		    ++m_goalFailures[m_goal] >= kGoalFailures)
 		{
 			// Its exits are left to the frontier search.

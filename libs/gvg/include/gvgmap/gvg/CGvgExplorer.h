@@ -198,7 +198,8 @@ private:
 	    const mrpt::math::TPose2D& pose);
 	std::map<int, int> m_edgeFailures;  //!< edge -> arrivals elsewhere
 	int m_goal = -1;  //!< node the planner sends the robot to, -1 if none
-	/** goal node -> trips towards it that arrived elsewhere: a node the
+	/** goal node -> last hops towards it (an edge ending at it) that
+	 * arrived elsewhere: a node the
 	 * robot passes without recognising it, with its edges recorded anew on
 	 * each pass, would draw it round forever */
 	std::map<int, int> m_goalFailures;
