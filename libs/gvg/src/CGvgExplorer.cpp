@@ -149,6 +149,7 @@ constexpr int kGoalFailures = 3;        // trips to a node arriving elsewhere
 constexpr double kDropFreeRun = 1.0;    // [m] see stop()
 constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
 constexpr double kRetryMaxPath = 15.0;  // [m] idem
+constexpr int kRetryTrips = 3;          // see planToRetry()
 constexpr size_t kTravelWindow = 200;   // path points searched ahead
 constexpr size_t kFrontierWindow = 50;
 const double kDropCone =
@@ -170,6 +171,7 @@ constexpr double kObstacleMemory = 2.0;
 constexpr double kObstacleCell = 0.03;
 constexpr double kNearReturn = 1.5;  // [m] from the sensor: kept
 constexpr double kPathLost = 1.0;    // [m] from a known edge's path: left it
+constexpr double kPlannedArrival = 0.8;  // [m] see arriveAtPlannedNode()
 // The local GVG's target this far from the path's direction: another branch.
 const double kTravelDeviation = mrpt::DEG2RAD(45.0);
 
@@ -827,7 +829,7 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	}
 	m_frontierTrip = false;
 	// Next: an unexplored exit here, or the nearest node with one.
-	const auto plan = planNextExit(m_graph, id, m_avoidEdges, m_avoidExits);
+	auto plan = planNextExit(m_graph, id, m_avoidEdges, m_avoidExits);
 	if (logger)
 	{
 		std::string ex;
@@ -847,9 +849,19 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	if (!plan)
 	{
 		leaveThrough(id, -1);
-		if (!startFrontierTravel(pose) && !startExitRetry(pose))
+		if (startFrontierTravel(pose) || startExitRetry(pose))
+			return;
+		plan = planToRetry(id);
+		if (!plan)
+		{
 			stop();
-		return;
+			return;
+		}
+		if (logger)
+			logger(
+			    "exit " + std::to_string(plan->goalExit) + " of node " +
+			    std::to_string(plan->goal) +
+			    " to be tried again: going there over the graph");
 	}
 	const int out =
 	    plan->path.empty() ? plan->goalExit : plan->path.front().second;
@@ -924,7 +936,13 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 	if (m_plannedEdge >= 0)
 		m_avoidEdges.insert(static_cast<uint32_t>(m_plannedEdge));
 	if (m_prevNode >= 0 && m_prevExit >= 0)
+	{
 		m_avoidExits.insert({static_cast<uint32_t>(m_prevNode), m_prevExit});
+		// Left through it but never got anywhere: still unexplored.
+		auto& x = m_graph.nodes[m_prevNode].exits[m_prevExit];
+		if (x.edge < 0)
+			x.explored = false;
+	}
 	if (logger)
 		logger(
 		    "t=" + std::to_string(static_cast<int>(m_time)) +
@@ -963,6 +981,43 @@ std::optional<double> CGvgExplorer::corridorOf(uint32_t node, int exit) const
 	return std::nullopt;
 }
 
+std::optional<TExplorationPlan> CGvgExplorer::planToRetry(uint32_t here)
+{
+	// An exit given up with a corridor beyond it, too far to drive to over
+	// the grid: the robot goes to its node along known edges (recognising
+	// the nodes on the way), and tries it from there. Three trips at most.
+	std::optional<TExplorationPlan> best;
+	std::pair<uint32_t, int> chosen;
+	for (const auto& ne : m_avoidExits)
+	{
+		const auto& [node, exit] = ne;
+		if (node == here || m_retriedExits.count(ne) ||
+		    m_retryTrips[ne] >= kRetryTrips || exit < 0 ||
+		    exit >= static_cast<int>(m_graph.nodes[node].exits.size()) ||
+		    m_graph.nodes[node].exits[exit].explored || !corridorOf(node, exit))
+			continue;
+		auto avoid = m_avoidExits;
+		avoid.erase(ne);
+		auto plan = planNextExit(m_graph, here, m_avoidEdges, avoid);
+		if (plan && plan->goal == node && plan->goalExit == exit &&
+		    !plan->path.empty() && (!best || plan->length < best->length))
+		{
+			best = std::move(plan);
+			chosen = ne;
+		}
+	}
+	if (!best)
+		return best;
+	// A trip counts once, not at each node on its way.
+	if (!(m_retryTrip && m_retryTrip->first == chosen &&
+	      m_retryTrip->second == static_cast<int>(here)))
+		m_retryTrips[chosen]++;
+	m_retryTrip = std::make_pair(
+	    chosen, static_cast<int>(
+	                best->path.size() > 1 ? best->path[1].first : best->goal));
+	return best;
+}
+
 bool CGvgExplorer::startExitRetry(const TPose2D& pose)
 {
 	if (!m_opts.frontiers.enabled)
@@ -975,7 +1030,6 @@ bool CGvgExplorer::startExitRetry(const TPose2D& pose)
 		if (m_retriedExits.count({node, exit}) || exit < 0 ||
 		    exit >= static_cast<int>(n.exits.size()) || n.exits[exit].explored)
 			continue;
-		m_retriedExits.insert({node, exit});
 		const auto b = corridorOf(node, exit);
 		if (!b)
 			continue;
@@ -990,6 +1044,7 @@ bool CGvgExplorer::startExitRetry(const TPose2D& pose)
 		// would bend the whole layout.
 		if (!path || path->length > kRetryMaxPath)
 			continue;
+		m_retriedExits.insert({node, exit});
 		if (logger)
 			logger(
 			    "t=" + std::to_string(static_cast<int>(m_time)) + " exit " +
@@ -1181,6 +1236,40 @@ void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
 	steerTowards({c * d.x + s * d.y, -s * d.x + c * d.y}, m_opts, v, w);
 }
 
+bool CGvgExplorer::arriveAtPlannedNode(const TPose2D& pose)
+{
+	// At the end of a known edge's recorded path and no meet-point
+	// confirmed: the node it leads to is here, where the map has it (a
+	// junction passed without seeing it again would send the robot round
+	// and round). No position fix comes of it, the walls still give the
+	// heading.
+	m_travelEndReached = false;
+	if (m_plannedEdge < 0 || m_prevNode < 0)
+		return false;
+	const auto& e = m_graph.edges[m_plannedEdge];
+	const uint32_t far =
+	    e.from == static_cast<uint32_t>(m_prevNode) ? e.to : e.from;
+	const auto& n = m_graph.nodes[far];
+	if (std::hypot(n.pose.x - pose.x, n.pose.y - pose.y) > kPlannedArrival)
+		return false;
+	TCandidate c;
+	c.position = TPoint2D(n.pose.x, n.pose.y);
+	for (const auto& x : n.exits)
+		c.exits.push_back(x.bearing);
+	c.clearance = n.clearance;
+	c.deadEnd = n.type == laser::TMeetPointType::DeadEnd;
+	c.seen = c.seenNear = m_opts.min_observations;
+	if (logger)
+		logger(
+		    "end of edge " + std::to_string(m_plannedEdge) +
+		    " reached: at node " + std::to_string(far) + " from the map");
+	m_mode = "follow";
+	arrive(c, pose);
+	m_candidate.reset();
+	m_challenger.reset();
+	return true;
+}
+
 std::optional<TPoint2D> CGvgExplorer::travelTarget(const TPose2D& pose)
 {
 	// The path point `lookahead` beyond the nearest one (searched forwards:
@@ -1191,6 +1280,7 @@ std::optional<TPoint2D> CGvgExplorer::travelTarget(const TPose2D& pose)
 	m_travelIndex = at.nearest;
 	if (at.distance > kPathLost || at.ahead < 0.1)
 	{
+		m_travelEndReached = at.distance <= kPathLost;
 		m_travelPath.clear();  // off it, or at its end: the GVG again
 		return std::nullopt;
 	}
@@ -1567,7 +1657,11 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 	// too much for a door).
 	std::optional<TPoint2D> travel;
 	if (m_mode == "follow" && !m_travelPath.empty())
+	{
 		travel = travelTarget(pose);
+		if (!travel && m_travelEndReached && arriveAtPlannedNode(pose))
+			return;
+	}
 	double heading = wrapToPi(m_heading - pose.phi);
 	if (travel)
 	{

@@ -20,6 +20,7 @@
 
 #include <gvgmap/gvg/IRobot.h>
 #include <gvgmap/gvg/TGvgGraph.h>
+#include <gvgmap/gvg/explorationPlanning.h>
 #include <gvgmap/gvg/frontiers.h>
 #include <gvgmap/gvg/layout.h>
 #include <gvgmap/gvg/localGvg.h>
@@ -196,6 +197,8 @@ private:
 	size_t m_travelIndex = 0;  //!< nearest path point so far
 	std::optional<mrpt::math::TPoint2D> travelTarget(
 	    const mrpt::math::TPose2D& pose);
+	bool m_travelEndReached = false;  //!< travelTarget() reached the end
+	bool arriveAtPlannedNode(const mrpt::math::TPose2D& pose);
 	std::map<int, int> m_edgeFailures;  //!< edge -> arrivals elsewhere
 	int m_goal = -1;  //!< node the planner sends the robot to, -1 if none
 	/** goal node -> last hops towards it (an edge ending at it) that
@@ -284,6 +287,10 @@ private:
 	bool m_retryPassed = false;  //!< it passed the exit's node
 	double m_retryBearing = 0;   //!< [rad] the corridor's direction
 	std::set<std::pair<uint32_t, int>> m_retriedExits;
+	std::map<std::pair<uint32_t, int>, int> m_retryTrips;  //!< planToRetry()
+	/** The exit of the retry trip under way and the next node on its way */
+	std::optional<std::pair<std::pair<uint32_t, int>, int>> m_retryTrip;
+	std::optional<TExplorationPlan> planToRetry(uint32_t here);
 	void frontierStep(const mrpt::math::TPose2D& pose, double& v, double& w);
 	void endFrontierTravel(const mrpt::math::TPose2D& pose);
 	mrpt::math::TPose2D m_odometry{0, 0, 0};
