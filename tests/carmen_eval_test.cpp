@@ -14,6 +14,7 @@ struct TCase
 {
 	const char* log;
 	double minPrecision, minRecall;  // floors below today's measurements
+	double maxMedianError;           // [m]
 };
 
 void evaluate(const TCase& c)
@@ -39,16 +40,18 @@ void evaluate(const TCase& c)
 	EXPECT_GT(ev.reference.size(), 40u);
 	EXPECT_GE(ev.stats.precision, c.minPrecision);
 	EXPECT_GE(ev.stats.recall, c.minRecall);
-	EXPECT_LT(ev.stats.median_error, 0.7);
+	EXPECT_LT(ev.stats.median_error, c.maxMedianError);
 }
 }  // namespace
 
 TEST(carmenEval, intelMeetPointsMatchReferenceJunctions)
 {
-	evaluate({"intel-corrected.log.gz", 0.6, 0.6});
+	// measured: 0.69 / 0.69, median error 0.14 m
+	evaluate({"intel-corrected.log.gz", 0.65, 0.65, 0.25});
 }
 
 TEST(carmenEval, freiburg079MeetPointsMatchReferenceJunctions)
 {
-	evaluate({"freiburg-079-corrected.log.gz", 0.5, 0.55});
+	// measured: 0.64 / 0.70, median error 0.35 m
+	evaluate({"freiburg-079-corrected.log.gz", 0.6, 0.65, 0.45});
 }

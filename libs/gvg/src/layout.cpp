@@ -34,7 +34,8 @@ void TLayoutOptions::saveToConfigFile(
 	    max_iterations, "Levenberg-Marquardt iterations of the global layout");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    prior_sigma,
-	    "[m] each node held where the robot placed it, this loosely (0: off)");
+	    "[m] each node held where the robot placed it, this loosely (0: off; "
+	    "gvgmap-build: -1 = 0.3 for corrected input poses, else off)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(prior_sigma_deg, "[deg] and its heading");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    robust_rounds,

@@ -70,6 +70,11 @@ void TMapBuildOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
 
 namespace
 {
+/** [m] layout prior on the node poses of corrected inputs (prior_sigma
+ * "auto"): Intel's CARMEN junctions went from 0.65 to 0.69 precision and
+ * recall, the median error from 0.43 to 0.14 m */
+constexpr double kCorrectedPrior = 0.3;
+
 // Writes annotated.rawlog in the input's layout: observations-only items
 // are written at once, a sensory frame when the next one starts (its
 // annotations are inserted then, after the reader is done with it).
@@ -319,7 +324,10 @@ TMapBuildResult CMapBuilderApp::run(
 	res.graph = builder.graph();
 	openSpaces.recordOpenSpaces(
 	    res.graph, options.builder.open_space_clearance);
-	gvg::optimizeLayout(res.graph, options.layout);
+	gvg::TLayoutOptions layout = options.layout;
+	if (layout.prior_sigma < 0)
+		layout.prior_sigma = res.truthTrajectory.empty() ? 0 : kCorrectedPrior;
+	gvg::optimizeLayout(res.graph, layout);
 	res.revisits = builder.revisits();
 	res.rejectedHypotheses = builder.rejectedTracks();
 	res.icpAccepted = icp ? icp->accepted() : 0;

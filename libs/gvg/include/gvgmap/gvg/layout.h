@@ -29,7 +29,8 @@ struct TLayoutOptions : public mrpt::config::CLoadableOptions
 	int max_iterations = 100;  //!< Levenberg-Marquardt iterations (default 100)
 	/** [m] > 0: every node is also held, this loosely, where the robot
 	 * placed it (TMeetPoint::pose): for a robot that re-localises on-line
-	 * (gvgmap-explore), whose poses are better than the edges alone */
+	 * (gvgmap-explore) or corrected input poses, better than the edges
+	 * alone; <= 0: off */
 	double prior_sigma = 0;
 	double prior_sigma_deg = 1;  //!< [deg] the same for its heading
 	/** Rounds of reweighting: an edge whose squared Mahalanobis residual

@@ -30,9 +30,18 @@ namespace gvgmap::mapping
 struct TMapBuildOptions
 {
 	TScanProcessorOptions scans;
-	CIcpOdometry::TOptions icp;         //!< section [icp_odometry]
-	gvg::TGvgBuilderOptions builder;    //!< section [gvg_builder]
-	gvg::TLayoutOptions layout;         //!< section [layout]
+	CIcpOdometry::TOptions icp;       //!< section [icp_odometry]
+	gvg::TGvgBuilderOptions builder;  //!< section [gvg_builder]
+	/** section [layout]; prior_sigma < 0 (the default) is "auto": 0.3 m
+	 * when the input carries corrected poses (CARMEN *-corrected logs:
+	 * the odometry is already right, the edges alone bend it), off for
+	 * raw odometry */
+	gvg::TLayoutOptions layout = []
+	{
+		gvg::TLayoutOptions o;
+		o.prior_sigma = -1;
+		return o;
+	}();
 	gvg::TOpenSpaceOptions openSpaces;  //!< section [open_spaces]
 	// Section [output]:
 	/** label of the laser to map with; empty = the first 2D scan seen */
