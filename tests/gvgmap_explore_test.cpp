@@ -177,8 +177,8 @@ TEST(gvgmap_explore, realBuildingMaps)
 		p += in["eval"]["junctions"]["precision"].get<double>() / 3;
 		r += in["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
-	EXPECT_GE(p, 0.85);  // measured: 0.97
-	EXPECT_GE(r, 0.52);  // measured: 0.60
+	EXPECT_GE(p, 0.85);  // measured: 0.95
+	EXPECT_GE(r, 0.52);  // measured: 0.62
 
 	// Clutter: the robot ends stuck among chairs (see README), sooner or
 	// later with the start, but it never collides and the frontiers took
@@ -194,7 +194,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		EXPECT_GT(fu["coverage"].get<double>(), 0.2) << "seed " << seed;
 		coverage += fu["coverage"].get<double>() / 3;
 	}
-	EXPECT_GT(coverage, 0.5);  // measured: 0.63 (0.27, 0.74, 0.87)
+	EXPECT_GT(coverage, 0.5);  // measured: 0.56 (0.27, 0.60, 0.82)
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

@@ -261,6 +261,9 @@ TLocalGraph buildLocalGraph(const TLocalGvg& g)
 	return lg;
 }
 
+constexpr double kShortSpur = 0.3;    // [m] see gvgTarget()
+constexpr double kSpurPenalty = 0.3;  // [rad] idem
+
 double angleOf(const TPoint2D& d)
 {
 	return std::atan2(d.y, d.x);
@@ -308,8 +311,10 @@ std::optional<TPoint2D> gvgTarget(
 	};
 	// Walks `length` from q towards `next` (coming from `from`), choosing at
 	// forks the branch nearest to the heading.
+	bool leafEnded = false;  // the last walk ended at a leaf, short
 	auto walk = [&](int from, int next)
 	{
+		leafEnded = false;
 		TPoint2D cur = q;
 		double left = length;
 		for (int guard = 0; guard < 10000; guard++)
@@ -340,7 +345,10 @@ std::optional<TPoint2D> gvgTarget(
 				}
 			}
 			if (pick < 0)
+			{
+				leafEnded = left > kShortSpur;
 				return cur;  // a leaf: the end of the GVG
+			}
 			from = next;
 			next = pick;
 		}
@@ -349,7 +357,10 @@ std::optional<TPoint2D> gvgTarget(
 	// Both ways along the nearest piece; keep the one leading nearest to
 	// the heading (near a fork, the way through the fork may be the right
 	// one even if it starts backwards).
-	const TPoint2D t1 = walk(bj, bi), t2 = walk(bi, bj);
+	const TPoint2D t1 = walk(bj, bi);
+	const bool spur1 = leafEnded;
+	const TPoint2D t2 = walk(bi, bj);
+	const bool spur2 = leafEnded;
 	// The way to the meet-point ahead, when only one way reaches it.
 	if (isStop(t1) != isStop(t2))
 		return isStop(t1) ? t1 : t2;
@@ -359,7 +370,12 @@ std::optional<TPoint2D> gvgTarget(
 		return d.norm() < 1e-6 ? 10.0
 		                       : std::abs(wrapToPi(angleOf(d) - heading));
 	};
-	return err(t1) <= err(t2) ? t1 : t2;
+	// A spur ending well short of the pursuit distance (into the concave
+	// corner beside a door post) only if the other way is much worse.
+	return err(t1) + (spur1 ? kSpurPenalty : 0) <=
+	               err(t2) + (spur2 ? kSpurPenalty : 0)
+	           ? t1
+	           : t2;
 }
 
 CGvgExplorer::CGvgExplorer(const TExplorerOptions& o)
