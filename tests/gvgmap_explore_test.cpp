@@ -188,8 +188,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 	{
 		const auto fu = explore(
 		    maps + "lab_intel_furnitures.png",
-		    {"--resolution", "0.05", "--max-time", "1500", "--seed", seed},
-		    -1);
+		    {"--resolution", "0.05", "--max-time", "1500", "--seed", seed}, -1);
 		EXPECT_EQ(fu["collisions"].get<int>(), 0) << "seed " << seed;
 		EXPECT_GT(fu["coverage"].get<double>(), 0.2) << "seed " << seed;
 		coverage += fu["coverage"].get<double>() / 3;
