@@ -173,6 +173,8 @@ TEST(gvgmap_explore, realBuildingMaps)
 		    maps + "lab_intel.png",
 		    {"--resolution", "0.05", "--max-time", "1500", "--seed", seed}, -1);
 		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
+		// Every exit explored (seeds 1-5 at 2400 s: 5/5, see README).
+		EXPECT_TRUE(in["complete"].get<bool>()) << "seed " << seed;
 		EXPECT_GT(in["coverage"].get<double>(), 0.95) << "seed " << seed;
 		p += in["eval"]["junctions"]["precision"].get<double>() / 3;
 		r += in["eval"]["junctions"]["recall"].get<double>() / 3;
