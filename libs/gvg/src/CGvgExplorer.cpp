@@ -261,8 +261,21 @@ TLocalGraph buildLocalGraph(const TLocalGvg& g)
 	return lg;
 }
 
-constexpr double kShortSpur = 0.3;    // [m] see gvgTarget()
+constexpr double kShortSpur = 0.3;       // [m] see gvgTarget()
+constexpr double kExitAimReached = 0.3;  // [m] see control()
+const double kNeighbourExit = mrpt::DEG2RAD(60.0);
 constexpr double kSpurPenalty = 0.3;  // [rad] idem
+
+// Another exit of `n` within kNeighbourExit of exit k.
+bool hasNeighbourExit(const TMeetPoint& n, int k)
+{
+	for (size_t i = 0; i < n.exits.size(); i++)
+		if (static_cast<int>(i) != k &&
+		    std::abs(wrapToPi(n.exits[i].bearing - n.exits[k].bearing)) <
+		        kNeighbourExit)
+			return true;
+	return false;
+}
 
 double angleOf(const TPoint2D& d)
 {
@@ -1679,6 +1692,21 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 			return;
 	}
 	double heading = wrapToPi(m_heading - pose.phi);
+	if (justLeft && !travel && m_prevExit >= 0 &&
+	    hasNeighbourExit(m_graph.nodes[m_prevNode], m_prevExit))
+	{
+		// Aim at where the chosen exit crosses the exit circle: from beside
+		// the node, its bearing alone picks the wrong branch at a fork
+		// close by (two offset doors merged into one node, their exits
+		// 45 deg apart).
+		const auto& n = m_graph.nodes[m_prevNode];
+		const double b = n.exits[m_prevExit].bearing;
+		const TPoint2D to = toRobot(
+		    {n.pose.x + m_opts.exit_circle_radius * std::cos(b),
+		     n.pose.y + m_opts.exit_circle_radius * std::sin(b)});
+		if (to.norm() > kExitAimReached)
+			heading = std::atan2(to.y, to.x);
+	}
 	if (travel)
 	{
 		const TPoint2D t = toRobot(*travel);
