@@ -261,10 +261,10 @@ TLocalGraph buildLocalGraph(const TLocalGvg& g)
 	return lg;
 }
 
-constexpr double kShortSpur = 0.3;       // [m] see gvgTarget()
-constexpr double kExitAimReached = 0.3;  // [m] see control()
-const double kNeighbourExit = mrpt::DEG2RAD(60.0);
-constexpr double kSpurPenalty = 0.3;  // [rad] idem
+constexpr double kShortSpur = 0.3;                  // [m] see gvgTarget()
+constexpr double kExitAimReached = 0.3;             // [m] see control()
+const double kNeighbourExit = mrpt::DEG2RAD(60.0);  // idem
+constexpr double kSpurPenalty = 0.3;                // [rad] see gvgTarget()
 
 // Another exit of `n` within kNeighbourExit of exit k.
 bool hasNeighbourExit(const TMeetPoint& n, int k)
