@@ -196,7 +196,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		EXPECT_GT(fu["coverage"].get<double>(), 0.2) << "seed " << seed;
 		coverage += fu["coverage"].get<double>() / 3;
 	}
-	EXPECT_GT(coverage, 0.4);  // measured: 0.51 (0.27, 0.53, 0.71)
+	EXPECT_GT(coverage, 0.4);  // measured: 0.54 (0.27, 0.64, 0.71)
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

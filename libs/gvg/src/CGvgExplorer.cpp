@@ -150,6 +150,7 @@ constexpr double kDropFreeRun = 1.0;    // [m] see stop()
 constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
 constexpr double kRetryMaxPath = 15.0;  // [m] idem
 constexpr int kRetryTrips = 3;          // see planToRetry()
+constexpr int kEdgeAmnesties = 3;       // edges given up, tried again
 constexpr size_t kTravelWindow = 200;   // path points searched ahead
 constexpr size_t kFrontierWindow = 50;
 const double kDropCone =
@@ -881,6 +882,18 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		if (startFrontierTravel(pose) || startExitRetry(pose))
 			return;
 		plan = planToRetry(id);
+		if (!plan && m_edgeAmnesties < kEdgeAmnesties)
+		{
+			// The only ways on are edges given up (out of a dead end whose
+			// edge the watchdog gave up): one of them once more.
+			plan = planNextExit(m_graph, id, {}, m_avoidExits);
+			if (plan)
+			{
+				m_edgeAmnesties++;
+				if (logger)
+					logger("only edges given up lead on: one tried again");
+			}
+		}
 		if (!plan)
 		{
 			stop();

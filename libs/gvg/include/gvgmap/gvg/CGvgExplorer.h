@@ -288,6 +288,7 @@ private:
 	double m_retryBearing = 0;   //!< [rad] the corridor's direction
 	std::set<std::pair<uint32_t, int>> m_retriedExits;
 	std::map<std::pair<uint32_t, int>, int> m_retryTrips;  //!< planToRetry()
+	int m_edgeAmnesties = 0;  //!< plans over edges given up (see arrive())
 	/** The exit of the retry trip under way and the next node on its way */
 	std::optional<std::pair<std::pair<uint32_t, int>, int>> m_retryTrip;
 	std::optional<TExplorationPlan> planToRetry(uint32_t here);
