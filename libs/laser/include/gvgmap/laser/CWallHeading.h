@@ -44,9 +44,9 @@ struct TWallHeadingOptions : public mrpt::config::CLoadableOptions
 	 * walls, imperfect pairs): the floor of the measurement noise */
 	double wall_sigma_deg = 0.1;
 	/** [deg] Manhattan world: walls within this of the building's axes
-	 * (the first scan's mean wall direction modulo 90 deg) give the heading
-	 * directly, with no error adding up; 0 turns it off (buildings whose
-	 * walls are not at right angles) */
+	 * (the mode of the wall directions modulo 90 deg, see TAxisVotes) give the
+	 * heading directly, with no error adding up; 0 turns it off (buildings
+	 * whose walls are not at right angles) */
 	double manhattan_tolerance_deg = 3.0;
 	/** [m] of walls seen before the building's axis is chosen (the mode of
 	 * their directions modulo 90 deg): one scan of a room with angled
