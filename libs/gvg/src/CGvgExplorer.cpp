@@ -145,7 +145,6 @@ constexpr double kCreepSpeed = 0.1;  // [m/s] safe speed below: nearly blocked
 constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
 constexpr double kStuckTime = 60;       // [s]
 constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip
-constexpr int kGoalFailures = 3;        // trips to a node arriving elsewhere
 constexpr double kDropFreeRun = 1.0;    // [m] see stop()
 constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
 constexpr double kRetryMaxPath = 15.0;  // [m] idem
@@ -638,21 +637,6 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 				    "edge " + std::to_string(m_plannedEdge) +
 				    " not followed twice: avoided");
 		}
-		if (id != expected && static_cast<int>(expected) == m_goal &&
-		    ++m_goalFailures[m_goal] >= kGoalFailures)
-		{
-			// Its exits are left to the frontier search.
-			auto& g = m_graph.nodes[m_goal];
-			for (size_t k = 0; k < g.exits.size(); k++)
-				if (!g.exits[k].explored)
-					m_avoidExits.insert(
-					    {static_cast<uint32_t>(m_goal), static_cast<int>(k)});
-			if (logger)
-				logger(
-				    "node " + std::to_string(m_goal) + " not reached " +
-				    std::to_string(kGoalFailures) +
-				    " times: its exits given up");
-		}
 	}
 	m_plannedEdge = -1;
 	auto& node = m_graph.nodes[id];
@@ -910,7 +894,6 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	leaveThrough(id, out);
 	m_plannedEdge =
 	    plan->edges.empty() ? -1 : static_cast<int>(plan->edges.front());
-	m_goal = plan->path.empty() ? -1 : static_cast<int>(plan->goal);
 	// A known edge is driven along its recorded path (the GVG alone may
 	// lead elsewhere at a junction the robot never recognised).
 	m_travelPath.clear();
@@ -1023,6 +1006,16 @@ std::optional<double> CGvgExplorer::corridorOf(uint32_t node, int exit) const
 	return std::nullopt;
 }
 
+std::optional<double> CGvgExplorer::retryCorridor(uint32_t node, int exit) const
+{
+	// Not tried again yet, still unexplored, with a corridor beyond it.
+	if (m_retriedExits.count({node, exit}) || exit < 0 ||
+	    exit >= static_cast<int>(m_graph.nodes[node].exits.size()) ||
+	    m_graph.nodes[node].exits[exit].explored)
+		return std::nullopt;
+	return corridorOf(node, exit);
+}
+
 std::optional<TExplorationPlan> CGvgExplorer::planToRetry(uint32_t here)
 {
 	// An exit given up with a corridor beyond it, too far to drive to over
@@ -1033,10 +1026,8 @@ std::optional<TExplorationPlan> CGvgExplorer::planToRetry(uint32_t here)
 	for (const auto& ne : m_avoidExits)
 	{
 		const auto& [node, exit] = ne;
-		if (node == here || m_retriedExits.count(ne) ||
-		    m_retryTrips[ne] >= kRetryTrips || exit < 0 ||
-		    exit >= static_cast<int>(m_graph.nodes[node].exits.size()) ||
-		    m_graph.nodes[node].exits[exit].explored || !corridorOf(node, exit))
+		if (node == here || m_retryTrips[ne] >= kRetryTrips ||
+		    !retryCorridor(node, exit))
 			continue;
 		auto avoid = m_avoidExits;
 		avoid.erase(ne);
@@ -1069,10 +1060,7 @@ bool CGvgExplorer::startExitRetry(const TPose2D& pose)
 	for (const auto& [node, exit] : m_avoidExits)
 	{
 		const auto& n = m_graph.nodes[node];
-		if (m_retriedExits.count({node, exit}) || exit < 0 ||
-		    exit >= static_cast<int>(n.exits.size()) || n.exits[exit].explored)
-			continue;
-		const auto b = corridorOf(node, exit);
+		const auto b = retryCorridor(node, exit);
 		if (!b)
 			continue;
 		const double into = n.clearance + kRetryInto;

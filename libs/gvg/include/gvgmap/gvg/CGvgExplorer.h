@@ -200,13 +200,7 @@ private:
 	bool m_travelEndReached = false;  //!< travelTarget() reached the end
 	bool arriveAtPlannedNode(const mrpt::math::TPose2D& pose);
 	std::map<int, int> m_edgeFailures;  //!< edge -> arrivals elsewhere
-	int m_goal = -1;  //!< node the planner sends the robot to, -1 if none
-	/** goal node -> last hops towards it (an edge ending at it) that
-	 * arrived elsewhere: a node the
-	 * robot passes without recognising it, with its edges recorded anew on
-	 * each pass, would draw it round forever */
-	std::map<int, int> m_goalFailures;
-	std::set<uint32_t> m_avoidEdges;  //!< given up by the planner
+	std::set<uint32_t> m_avoidEdges;    //!< given up by the planner
 	/** (node, exit) -> departures through another exit instead */
 	std::map<std::pair<int, int>, int> m_exitFailures;
 	std::set<std::pair<uint32_t, int>> m_avoidExits;  //!< given up
@@ -292,6 +286,8 @@ private:
 	/** The exit of the retry trip under way and the next node on its way */
 	std::optional<std::pair<std::pair<uint32_t, int>, int>> m_retryTrip;
 	std::optional<TExplorationPlan> planToRetry(uint32_t here);
+	/** The corridor bearing of an exit given up that may be tried again */
+	std::optional<double> retryCorridor(uint32_t node, int exit) const;
 	void frontierStep(const mrpt::math::TPose2D& pose, double& v, double& w);
 	void endFrontierTravel(const mrpt::math::TPose2D& pose);
 	mrpt::math::TPose2D m_odometry{0, 0, 0};
