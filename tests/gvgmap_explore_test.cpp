@@ -85,10 +85,16 @@ TEST(gvgmap_explore, boxInACorridorAndALoop)
 {
 	// The box is passed on both sides (two edges between the forks); the
 	// loop closes (its first T is recognised when reached the other way).
-	for (const std::string seed : {"2", "3"})
+	// Obstacle seed 5 starts by the column, facing the wall: the GVG
+	// fragments of that view end in a "dead end" open to the west, which
+	// is not recorded (walls must close the far side of a dead end).
+	for (const std::string seed : {"2", "3", "5"})
 		expectPerfect(
 		    explore("obstacle", {"--seed", seed}), "obstacle " + seed);
-	for (const std::string seed : {"1", "2"})
+	// Loop seed 3 reaches its first T already turning into the next
+	// branch: the way it came is where its path crossed the exit circle,
+	// not behind its heading (a fourth, phantom exit otherwise).
+	for (const std::string seed : {"1", "2", "3"})
 		expectPerfect(explore("loop", {"--seed", seed}), "loop " + seed);
 }
 

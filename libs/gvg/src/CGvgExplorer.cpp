@@ -155,8 +155,11 @@ constexpr size_t kFrontierWindow = 50;
 const double kDropCone =
     mrpt::DEG2RAD(60.0);  //
                           // obstacle points kept while accessing
-constexpr double kRidgeTolerance = 0.25;    // [m] equidistance to two obstacles
-constexpr double kOpenSpaceDistance = 1.5;  // [m] nearest obstacle farther
+constexpr double kRidgeTolerance = 0.25;  // [m] equidistance to two obstacles
+// Rays checking that walls close a dead end: +-80 deg about the way on.
+constexpr int kEndSectors = 8;
+constexpr double kEndSectorStep = mrpt::DEG2RAD(10.0);
+constexpr double kOpenSpaceDistance = 1.5;       // [m] nearest obstacle farther
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
 const double kWallCoarse = mrpt::DEG2RAD(1.0);   // and its step
 // A junction driven through this far from all its exits has one more.
@@ -532,10 +535,36 @@ void CGvgExplorer::voteBranches(
 	}
 }
 
+bool CGvgExplorer::enclosedDeadEnd(
+    const TPoint2D& at, double clearance, double exitBearing) const
+{
+	// Walls must close the half beyond the end: a way seen open there (a
+	// GVG fragment of a partial view, beside a column) is no dead end.
+	const double reach = 1.5 * clearance + 0.3;
+	for (int k = -kEndSectors; k <= kEndSectors; k++)
+	{
+		const double b = exitBearing + M_PI + k * kEndSectorStep;
+		if (m_openSpaces.seenFreeRay(at, b, 0.5 * clearance, reach))
+			return false;
+	}
+	return true;
+}
+
+double CGvgExplorer::arrivalBearing(
+    const TPoint2D& at, const TPose2D& pose) const
+{
+	const size_t kIn =
+	    firstOutside(m_edgePath, 0, at, m_opts.exit_circle_radius, true);
+	return kIn != kNotFound ? bearing(at, m_edgePath[kIn])
+	                        : wrapToPi(pose.phi + M_PI);
+}
+
 std::vector<double> CGvgExplorer::exitsOf(
     const TCandidate& c, const TPose2D& pose) const
 {
-	const double back = wrapToPi(pose.phi + M_PI);
+	// Where the path crossed the exit circle: the heading misleads when the
+	// pursuit has begun to round the node before arriving.
+	const double back = arrivalBearing(c.position, pose);
 	std::vector<double> exits;
 	// A branch is an exit when seen in several views, and in a fair share
 	// of them (one odd view must not add an exit).
@@ -709,11 +738,8 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 	// The exit we came through points to where the path crossed the exit
 	// circle (the arrival heading misleads after a curved approach in an
 	// open space); in the node's stored frame.
-	const size_t kIn = firstOutside(
-	    m_edgePath, 0, c.position, m_opts.exit_circle_radius, true);
-	const double back = kIn != kNotFound ? bearing(c.position, m_edgePath[kIn])
-	                                     : pose.phi + M_PI;
-	const int in = drivenExit(id, back + frameDelta);
+	const int in =
+	    drivenExit(id, arrivalBearing(c.position, pose) + frameDelta);
 	if (m_prevNode >= 0 && m_prevExit >= 0)
 	{
 		// The exit actually driven out of: where the path left the
@@ -1543,6 +1569,9 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		// turning), not the end of a corridor.
 		if (deadEnd && m_prevNode >= 0 &&
 		    (pw - m_lastNodePos).norm() < m_graph.nodes[m_prevNode].clearance)
+			return;
+		if (deadEnd && !enclosedDeadEnd(
+		                   pw, m.clearance, m.exitBearings.front() + pose.phi))
 			return;
 		// On a known edge the path goes on: no dead end before its end (a
 		// door niche beside it looks like one).

@@ -105,6 +105,17 @@ bool COpenSpaceMapper::isWall(double x, double y) const
 	return m_walls.count(wallKey(x, y)) > 0;
 }
 
+bool COpenSpaceMapper::seenFreeRay(
+    const TPoint2D& p, double bearing, double d0, double d1) const
+{
+	const double step = 0.5 * m_opts.cell_size;  // no wall cell skipped
+	const double c = std::cos(bearing), s = std::sin(bearing);
+	for (double d = d0; d <= d1; d += step)
+		if (!isFree(p.x + d * c, p.y + d * s))
+			return false;
+	return true;
+}
+
 bool COpenSpaceMapper::isFree(double x, double y) const
 {
 	const int cx = m_grid.x2idx(static_cast<float>(x));

@@ -155,3 +155,18 @@ TEST(openSpaces, nothingInsertedNoOpenSpace)
 	EXPECT_TRUE(g.openSpaces.empty());
 	EXPECT_EQ(g.nodes[0].openSpace, -1);
 }
+
+TEST(openSpaces, seenFreeRaysStopAtWallsAndTheUnseen)
+{
+	// Seen from the middle of the hall only: the corridor beyond its
+	// mouth (x > 12) is out of sight along y = 5 but seen free up to it.
+	const auto m = lookRound(hall(false), {{6, 5}});
+	const TPoint2D c(6, 5);
+	EXPECT_TRUE(m.seenFreeRay(c, 0.0, 0.5, 5.5));    // to x = 11.5
+	EXPECT_FALSE(m.seenFreeRay(c, M_PI, 0.5, 6.5));  // the west wall, x = 0
+	EXPECT_TRUE(m.seenFreeRay(c, M_PI, 0.5, 5.5));
+	EXPECT_FALSE(m.seenFreeRay(c, M_PI / 2, 0.5, 5.2));  // the north wall
+	// Diagonal: the corner (12, 10) is 7.8 m away.
+	EXPECT_TRUE(m.seenFreeRay(c, std::atan2(5, 6), 0.5, 7.0));
+	EXPECT_FALSE(m.seenFreeRay(c, std::atan2(5, 6), 0.5, 8.2));
+}

@@ -64,6 +64,11 @@ public:
 	 * (x, y). The grid's own occupied cells miss parts of walls: rays seen
 	 * at grazing angles clear them again (frontiers need the walls). */
 	bool isWall(double x, double y) const;
+	/** Whether every cell from distance d0 to d1 along the ray from p at
+	 * `bearing` was seen free (the way is known to be open). */
+	bool seenFreeRay(
+	    const mrpt::math::TPoint2D& p, double bearing, double d0,
+	    double d1) const;
 	/** Whether the cell of (x, y) was seen free and holds no return. */
 	bool isFree(double x, double y) const;
 	/** Marks the cell of (x, y) as holding a return (an obstacle seen by
