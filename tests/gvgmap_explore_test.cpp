@@ -178,16 +178,16 @@ TEST(gvgmap_explore, realBuildingMaps)
 	{
 		const auto in = explore(
 		    maps + "lab_intel.png",
-		    {"--resolution", "0.05", "--max-time", "1500", "--seed", seed}, -1);
+		    {"--resolution", "0.05", "--max-time", "2400", "--seed", seed}, -1);
 		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
-		// Every exit explored (seeds 1-5 at 2400 s: 5/5, see README).
+		// Every exit explored (seeds 1-10 at 2400 s: 10/10, see README).
 		EXPECT_TRUE(in["complete"].get<bool>()) << "seed " << seed;
 		EXPECT_GT(in["coverage"].get<double>(), 0.95) << "seed " << seed;
 		p += in["eval"]["junctions"]["precision"].get<double>() / 3;
 		r += in["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
-	EXPECT_GE(p, 0.85);  // measured: 0.94
-	EXPECT_GE(r, 0.52);  // measured: 0.60
+	EXPECT_GE(p, 0.85);  // measured: 0.90
+	EXPECT_GE(r, 0.52);  // measured: 0.59
 
 	// Clutter: the robot ends stuck among chairs (see README), sooner or
 	// later with the start, but it never collides and the frontiers took
@@ -199,10 +199,10 @@ TEST(gvgmap_explore, realBuildingMaps)
 		    maps + "lab_intel_furnitures.png",
 		    {"--resolution", "0.05", "--max-time", "1500", "--seed", seed}, -1);
 		EXPECT_EQ(fu["collisions"].get<int>(), 0) << "seed " << seed;
-		EXPECT_GT(fu["coverage"].get<double>(), 0.2) << "seed " << seed;
+		EXPECT_GT(fu["coverage"].get<double>(), 0.45) << "seed " << seed;
 		coverage += fu["coverage"].get<double>() / 3;
 	}
-	EXPECT_GT(coverage, 0.4);  // measured: 0.54 (0.27, 0.64, 0.71)
+	EXPECT_GT(coverage, 0.6);  // measured: 0.71 (0.88, 0.57, 0.67)
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

@@ -144,6 +144,13 @@ constexpr size_t kAccessMemory = 3000;
 constexpr double kCreepSpeed = 0.1;  // [m/s] safe speed below: nearly blocked
 constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
 constexpr double kStuckTime = 60;       // [s]
+// A robot that reaches no node and sees no new wall (kNoveltyCells cells
+// of 0.1 m) for kWanderTime is going round what it has seen: stuck too.
+constexpr double kWanderTime = 240;  // [s]
+// [m] beyond leave_distance: a robot this far from the node it left and
+// back at it has come back (it is not still leaving).
+constexpr double kAwayDistance = 1.0;
+constexpr size_t kNoveltyCells = 30;
 constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip
 constexpr double kDropFreeRun = 1.0;    // [m] see stop()
 constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
@@ -488,6 +495,7 @@ void CGvgExplorer::leaveThrough(uint32_t node, int exit)
 		m_turning = true;
 	}
 	m_lastNodePos = TPoint2D(n.pose.x, n.pose.y);
+	m_wentAway = false;
 	m_travelled = 0;
 	m_edgePath.clear();
 }
@@ -648,6 +656,7 @@ double CGvgExplorer::refineHeading(
 
 void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 {
+	m_noveltyTime = m_time;  // a node reached: progress
 	bool isNew = false;
 	const uint32_t id = addOrMatchNode(c, pose, isNew);
 	if (m_plannedEdge >= 0 && m_prevNode >= 0)
@@ -779,7 +788,17 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 			}
 		}
 	}
-	if (m_prevNode >= 0 && in >= 0 && !(m_frontierTrip && !isNew))
+	if (m_prevNode == static_cast<int>(id) && in >= 0 && in == m_prevExit)
+	{
+		// Came back the way it left, having reached nothing: that exit's
+		// branch ends with no meet-point (a spur into a corner).
+		node.exits[in].explored = true;
+		if (logger)
+			logger(
+			    "back at node " + std::to_string(id) +
+			    " through the exit it left by: a spur");
+	}
+	else if (m_prevNode >= 0 && in >= 0 && !(m_frontierTrip && !isNew))
 	{
 		// A new edge unless we came back along a known one.
 		const bool known = node.exits[in].edge >= 0 && m_prevExit >= 0 &&
@@ -974,14 +993,23 @@ TPathPursuit pursuePath(
 void CGvgExplorer::checkProgress(const TPose2D& pose)
 {
 	const TPoint2D here(pose.x, pose.y);
-	if (m_path.size() <= 1 || (here - m_progressPos).norm() > kStuckDistance)
+	if (m_openSpaces.wallCells() >= m_noveltyWalls + kNoveltyCells)
+	{
+		m_noveltyWalls = m_openSpaces.wallCells();
+		m_noveltyTime = m_time;
+	}
+	const bool wandering = m_time - m_noveltyTime > kWanderTime;
+	if (!wandering &&
+	    (m_path.size() <= 1 || (here - m_progressPos).norm() > kStuckDistance))
 	{
 		m_progressPos = here;
 		m_progressTime = m_time;
 		return;
 	}
-	if (m_mode == "frontier" || m_time - m_progressTime < kStuckTime)
+	if (m_mode == "frontier" ||
+	    (!wandering && m_time - m_progressTime < kStuckTime))
 		return;
+	m_noveltyTime = m_time;
 	// Going round in a pocket of clutter, or blocked: what the robot was
 	// doing is given up.
 	if (m_plannedEdge >= 0)
@@ -997,7 +1025,10 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 	if (logger)
 		logger(
 		    "t=" + std::to_string(static_cast<int>(m_time)) +
-		    " no progress for " + std::to_string(static_cast<int>(kStuckTime)) +
+		    (wandering ? " no node reached nor wall seen for " +
+		                     std::to_string(static_cast<int>(kWanderTime))
+		               : " no progress for " +
+		                     std::to_string(static_cast<int>(kStuckTime))) +
 		    " s: edge and exit given up");
 	m_plannedEdge = -1;
 	m_travelPath.clear();
@@ -1124,6 +1155,7 @@ bool CGvgExplorer::startExitRetry(const TPose2D& pose)
 		m_prevNode = static_cast<int>(node);
 		m_prevExit = exit;
 		m_lastNodePos = TPoint2D(n.pose.x, n.pose.y);
+		m_wentAway = false;
 		return true;
 	}
 	return false;
@@ -1551,12 +1583,18 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 	    m_prevNode >= 0 &&
 	    std::hypot(pose.x - m_lastNodePos.x, pose.y - m_lastNodePos.y) <
 	        m_opts.leave_distance;
+	// Back at the node just left (a branch into a corner, given up): that
+	// is an arrival too, or the robot tours the place for ever.
+	if (m_prevNode >= 0 &&
+	    std::hypot(pose.x - m_lastNodePos.x, pose.y - m_lastNodePos.y) >
+	        m_opts.leave_distance + kAwayDistance)
+		m_wentAway = true;
 	std::optional<TCandidate> seen;
 	double seenDist = m_opts.detect_distance;
 	auto consider = [&](const TLocalMeetPoint& m, bool deadEnd)
 	{
 		const TPoint2D pw = toWorld(m.position);
-		if (m_prevNode >= 0 &&
+		if (m_prevNode >= 0 && !m_wentAway &&
 		    (pw - m_lastNodePos).norm() < m_opts.leave_distance)
 			return;
 		if (m.position.x < -0.3)
@@ -1669,11 +1707,21 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		// a little away from the vertex).
 		const bool passed =
 		    toRobot(m_candidate->position).x < 0 && d < 2.5 * gate;
-		if ((d < gate || passed) &&
-		    m_candidate->seen >= m_opts.min_observations &&
-		    m_candidate->seenNear >= 2)
-		{
+		const bool ready = (d < gate || passed) &&
+		                   m_candidate->seen >= m_opts.min_observations &&
+		                   m_candidate->seenNear >= 2;
+		if (ready)
 			m_candidate->exits = exitsOf(*m_candidate, pose);
+		// A junction with no branch seen but the way in (a few views, none
+		// fresh near it) is not recorded: a one-exit "junction" sends the
+		// robot back and its corridors are never followed.
+		if (ready && !m_candidate->deadEnd && m_candidate->exits.size() < 3)
+		{
+			if (passed)
+				m_candidate.reset();
+		}
+		else if (ready)
+		{
 			if (logger)
 			{
 				std::string vs;

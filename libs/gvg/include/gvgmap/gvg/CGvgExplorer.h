@@ -275,6 +275,13 @@ private:
 	 * is doing (the edge or exit) and goes on from a frontier. */
 	mrpt::math::TPoint2D m_progressPos;
 	double m_progressTime = 0;
+	/** Last time a node was reached or new walls were seen, and the wall
+	 * cells then (a robot touring a seen room is stuck too). */
+	double m_noveltyTime = 0;
+	/** The robot has been farther than leave_distance + 1 m from the node
+	 * it left: that node is detected again when it comes back. */
+	bool m_wentAway = false;
+	size_t m_noveltyWalls = 0;
 	void checkProgress(const mrpt::math::TPose2D& pose);
 	bool startFrontierTravel(const mrpt::math::TPose2D& pose);
 	/** The end: nothing left to explore (or nothing reachable). */

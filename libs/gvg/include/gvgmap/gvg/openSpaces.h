@@ -60,6 +60,8 @@ public:
 
 	const mrpt::maps::COccupancyGridMap2D& grid() const { return m_grid; }
 	size_t insertedScans() const { return m_inserted; }
+	/** Cells holding a laser return: grows while new walls are seen. */
+	size_t wallCells() const { return m_walls.size(); }
 	/** Whether a laser return of an inserted scan fell in the grid cell of
 	 * (x, y). The grid's own occupied cells miss parts of walls: rays seen
 	 * at grazing angles clear them again (frontiers need the walls). */
