@@ -155,9 +155,12 @@ constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip
 constexpr double kDropFreeRun = 1.0;    // [m] see stop()
 constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
 constexpr double kRetryMaxPath = 15.0;  // [m] idem
-constexpr int kRetryTrips = 3;          // see planToRetry()
-constexpr int kEdgeAmnesties = 3;       // edges given up, tried again
-constexpr size_t kTravelWindow = 200;   // path points searched ahead
+// [m] beyond twice its node's clearance: frontiers this near an exit's
+// way keep it (see frontierBeyond()).
+constexpr double kFrontierBeyond = 3.0;
+constexpr int kRetryTrips = 3;         // see planToRetry()
+constexpr int kEdgeAmnesties = 3;      // edges given up, tried again
+constexpr size_t kTravelWindow = 200;  // path points searched ahead
 constexpr size_t kFrontierWindow = 50;
 const double kDropCone =
     mrpt::DEG2RAD(60.0);  //
@@ -1038,6 +1041,23 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 		stop();
 }
 
+bool CGvgExplorer::frontierBeyond(uint32_t node, int exit) const
+{
+	// Frontiers given up (not reached in time, paths blocked) are still
+	// unseen space: an exit towards one is no dead branch.
+	const auto& n = m_graph.nodes[node];
+	const double b = n.exits[exit].bearing;
+	for (double d = n.clearance; d <= 2 * n.clearance + kFrontierBeyond;
+	     d += 0.5)
+		if (isFrontierNear(
+		        m_openSpaces,
+		        {n.pose.x + d * std::cos(b), n.pose.y + d * std::sin(b)},
+		        m_opts.frontiers.goal_distance,
+		        m_opts.openSpaces.free_probability))
+			return true;
+	return false;
+}
+
 std::optional<double> CGvgExplorer::corridorOf(uint32_t node, int exit) const
 {
 	const auto& n = m_graph.nodes[node];
@@ -1178,7 +1198,7 @@ void CGvgExplorer::stop()
 		if (exit >= 0 &&
 		    exit < static_cast<int>(m_graph.nodes[node].exits.size()) &&
 		    !m_graph.nodes[node].exits[exit].explored &&
-		    !corridorOf(node, exit))
+		    !corridorOf(node, exit) && !frontierBeyond(node, exit))
 			drop[node].push_back(exit);
 	for (auto& [node, exits] : drop)
 	{

@@ -290,6 +290,9 @@ private:
 	 * goes on beyond twice its clearance plus 1 m (a corridor), away from
 	 * its other exits; nullopt if none. */
 	std::optional<double> corridorOf(uint32_t node, int exit) const;
+	/** Whether unseen space (a frontier) lies along an exit's bearing, up
+	 * to twice the node's clearance + 3 m. */
+	bool frontierBeyond(uint32_t node, int exit) const;
 	/** An exit given up with a corridor beyond it, driven into once more
 	 * along the seen free space (frontier mode to a point in it). */
 	bool startExitRetry(const mrpt::math::TPose2D& pose);
