@@ -145,7 +145,8 @@ constexpr double kCreepSpeed = 0.1;  // [m/s] safe speed below: nearly blocked
 constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
 constexpr double kStuckTime = 60;       // [s]
 // A robot that reaches no node and sees no new wall (kNoveltyCells cells
-// of 0.1 m) for kWanderTime is going round what it has seen: stuck too.
+// of [open_spaces] cell_size, 0.1 m by default) for kWanderTime is going
+// round what it has seen: stuck too.
 constexpr double kWanderTime = 240;  // [s]
 // [m] beyond leave_distance: a robot this far from the node it left and
 // back at it has come back (it is not still leaving).
@@ -155,9 +156,12 @@ constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip
 constexpr double kDropFreeRun = 1.0;    // [m] see stop()
 constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
 constexpr double kRetryMaxPath = 15.0;  // [m] idem
+// [rad] a node's exits closer than this are one branch (as for the way in).
+constexpr double kSameExitAngle = 0.6;
 // [m] beyond twice its node's clearance: frontiers this near an exit's
 // way keep it (see frontierBeyond()).
 constexpr double kFrontierBeyond = 3.0;
+constexpr double kFrontierStep = 0.1;  // [m] samples along the exit's way
 constexpr int kRetryTrips = 3;         // see planToRetry()
 constexpr int kEdgeAmnesties = 3;      // edges given up, tried again
 constexpr size_t kTravelWindow = 200;  // path points searched ahead
@@ -185,6 +189,9 @@ constexpr double kObstacleCell = 0.03;
 constexpr double kNearReturn = 1.5;  // [m] from the sensor: kept
 constexpr double kPathLost = 1.0;    // [m] from a known edge's path: left it
 constexpr double kPlannedArrival = 0.8;  // [m] see arriveAtPlannedNode()
+// [m] a robot given up by the watchdog this near the node it left plans
+// again from that node (its odometry wanders ~1 m among chairs).
+constexpr double kReplanDistance = 2.5;
 // The local GVG's target this far from the path's direction: another branch.
 const double kTravelDeviation = mrpt::DEG2RAD(45.0);
 
@@ -582,10 +589,21 @@ std::vector<double> CGvgExplorer::exitsOf(
 	int most = 0;
 	for (const auto& bv : c.branchVotes)
 		most = std::max(most, bv.second);
+	// Strongest first; a weaker cluster beside a kept one (the running
+	// means of one branch's votes drift apart) is the same branch.
+	auto votes = c.branchVotes;
+	std::sort(
+	    votes.begin(), votes.end(),
+	    [](const auto& a, const auto& b) { return a.second > b.second; });
 	if (!c.deadEnd)
-		for (const auto& [b, n] : c.branchVotes)
-			if (n >= 2 && n >= 0.25 * most)
+		for (const auto& [b, n] : votes)
+		{
+			bool same = false;
+			for (double e : exits)
+				same |= std::abs(wrapToPi(e - b)) < kSameExitAngle;
+			if (n >= 2 && n >= 0.25 * most && !same)
 				exits.push_back(b);
+		}
 	// The way we came is an exit even when it was never in view.
 	bool hasBack = false;
 	for (double e : exits)
@@ -996,6 +1014,10 @@ TPathPursuit pursuePath(
 void CGvgExplorer::checkProgress(const TPose2D& pose)
 {
 	const TPoint2D here(pose.x, pose.y);
+	// A trip over the seen space has its own time limit; the first step
+	// starts the clock.
+	if (m_mode == "frontier" || m_path.size() <= 1)
+		m_noveltyTime = m_time;
 	if (m_openSpaces.wallCells() >= m_noveltyWalls + kNoveltyCells)
 	{
 		m_noveltyWalls = m_openSpaces.wallCells();
@@ -1037,6 +1059,16 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 	m_travelPath.clear();
 	m_progressPos = here;
 	m_progressTime = m_time;
+	// Still by the node it left: plan again from there, over the graph
+	// (other exits were left; no edge comes of this).
+	if (m_prevNode >= 0 && (here - m_lastNodePos).norm() < kReplanDistance)
+	{
+		if (logger)
+			logger("by node " + std::to_string(m_prevNode) + ": planned again");
+		m_frontierTrip = true;
+		arriveFromMap(static_cast<uint32_t>(m_prevNode), pose);
+		return;
+	}
 	if (!startFrontierTravel(pose) && !startExitRetry(pose))
 		stop();
 }
@@ -1045,16 +1077,23 @@ bool CGvgExplorer::frontierBeyond(uint32_t node, int exit) const
 {
 	// Frontiers given up (not reached in time, paths blocked) are still
 	// unseen space: an exit towards one is no dead branch.
+	// Along the exit's way while it is seen free (not through walls).
 	const auto& n = m_graph.nodes[node];
 	const double b = n.exits[exit].bearing;
-	for (double d = n.clearance; d <= 2 * n.clearance + kFrontierBeyond;
-	     d += 0.5)
-		if (isFrontierNear(
-		        m_openSpaces,
-		        {n.pose.x + d * std::cos(b), n.pose.y + d * std::sin(b)},
-		        m_opts.frontiers.goal_distance,
+	const double far = 2 * n.clearance + kFrontierBeyond;
+	for (int k = 0; k * kFrontierStep <= far; k++)
+	{
+		const double d = k * kFrontierStep;
+		const TPoint2D p(
+		    n.pose.x + d * std::cos(b), n.pose.y + d * std::sin(b));
+		if (d > 0 && !m_openSpaces.isFree(p.x, p.y))
+			return false;
+		if (d >= n.clearance &&
+		    isFrontierNear(
+		        m_openSpaces, p, m_opts.frontiers.goal_distance,
 		        m_opts.openSpaces.free_probability))
 			return true;
+	}
 	return false;
 }
 
@@ -1072,12 +1111,7 @@ std::optional<double> CGvgExplorer::corridorOf(uint32_t node, int exit) const
 			    std::abs(wrapToPi(b - n.exits[k].bearing)) < kOtherExitAngle;
 		if (other)
 			continue;
-		double run = 0;
-		while (run < far &&
-		       m_openSpaces.isFree(
-		           n.pose.x + run * std::cos(b), n.pose.y + run * std::sin(b)))
-			run += 0.05;
-		if (run >= far)
+		if (m_openSpaces.seenFreeRay({n.pose.x, n.pose.y}, b, 0, far))
 			return b;
 	}
 	return std::nullopt;
@@ -1360,6 +1394,17 @@ bool CGvgExplorer::arriveAtPlannedNode(const TPose2D& pose)
 	const auto& n = m_graph.nodes[far];
 	if (std::hypot(n.pose.x - pose.x, n.pose.y - pose.y) > kPlannedArrival)
 		return false;
+	if (logger)
+		logger(
+		    "end of edge " + std::to_string(m_plannedEdge) +
+		    " reached: at node " + std::to_string(far) + " from the map");
+	arriveFromMap(far, pose);
+	return true;
+}
+
+void CGvgExplorer::arriveFromMap(uint32_t node, const TPose2D& pose)
+{
+	const auto& n = m_graph.nodes[node];
 	TCandidate c;
 	c.position = TPoint2D(n.pose.x, n.pose.y);
 	for (const auto& x : n.exits)
@@ -1367,15 +1412,10 @@ bool CGvgExplorer::arriveAtPlannedNode(const TPose2D& pose)
 	c.clearance = n.clearance;
 	c.deadEnd = n.type == laser::TMeetPointType::DeadEnd;
 	c.seen = c.seenNear = m_opts.min_observations;
-	if (logger)
-		logger(
-		    "end of edge " + std::to_string(m_plannedEdge) +
-		    " reached: at node " + std::to_string(far) + " from the map");
 	m_mode = "follow";
 	arrive(c, pose);
 	m_candidate.reset();
 	m_challenger.reset();
-	return true;
 }
 
 std::optional<TPoint2D> CGvgExplorer::travelTarget(const TPose2D& pose)
@@ -1575,10 +1615,15 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 			a = move(a);
 			b = move(b);
 		}
-		// Only positions are used: exits come from the branch votes.
+		// Exits of junctions come from the branch votes; a dead end's
+		// bearing is checked against the seen space (enclosedDeadEnd).
 		for (auto* list : {&L.meetPoints, &L.deadEnds})
 			for (auto& m : *list)
+			{
 				m.position = move(m.position);
+				for (auto& b : m.exitBearings)
+					b = wrapToPi(b - rel.phi);
+			}
 	}
 	const double c = std::cos(pose.phi), s = std::sin(pose.phi);
 	auto toWorld = [&](const TPoint2D& p) {
@@ -1732,9 +1777,12 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		                   m_candidate->seenNear >= 2;
 		if (ready)
 			m_candidate->exits = exitsOf(*m_candidate, pose);
-		// A junction with no branch seen but the way in (a few views, none
-		// fresh near it) is not recorded: a one-exit "junction" sends the
-		// robot back and its corridors are never followed.
+		// A junction with fewer than three exits from its branch votes is
+		// not recorded yet (one with only the way in sent the robot back,
+		// its corridors never followed). The pursuit still stops on it:
+		// slowing there brings the fresh views that vote for its branches
+		// (without the stop, Intel seed 1 fell from P/R 0.88/0.64 to
+		// 0.62/0.39); past it, it is dropped.
 		if (ready && !m_candidate->deadEnd && m_candidate->exits.size() < 3)
 		{
 			if (passed)

@@ -108,7 +108,8 @@ bool COpenSpaceMapper::isWall(double x, double y) const
 bool COpenSpaceMapper::seenFreeRay(
     const TPoint2D& p, double bearing, double d0, double d1) const
 {
-	const double step = 0.5 * m_opts.cell_size;  // no wall cell skipped
+	// Half a cell: a cell the ray only clips at a corner may be missed.
+	const double step = 0.5 * m_opts.cell_size;
 	const double c = std::cos(bearing), s = std::sin(bearing);
 	for (double d = d0; d <= d1; d += step)
 		if (!isFree(p.x + d * c, p.y + d * s))

@@ -158,11 +158,13 @@ TEST(openSpaces, nothingInsertedNoOpenSpace)
 
 TEST(openSpaces, seenFreeRaysStopAtWallsAndTheUnseen)
 {
-	// Seen from the middle of the hall only: the corridor beyond its
-	// mouth (x > 12) is out of sight along y = 5 but seen free up to it.
+	// Seen from the middle of the hall only, beams used up to 10 m: along
+	// y = 5 the corridor is seen free to x = 16, unseen beyond.
 	const auto m = lookRound(hall(false), {{6, 5}});
 	const TPoint2D c(6, 5);
-	EXPECT_TRUE(m.seenFreeRay(c, 0.0, 0.5, 5.5));    // to x = 11.5
+	EXPECT_TRUE(m.seenFreeRay(c, 0.0, 0.5, 5.5));  // to x = 11.5
+	EXPECT_TRUE(m.seenFreeRay(c, 0.0, 0.5, 9.5));
+	EXPECT_FALSE(m.seenFreeRay(c, 0.0, 0.5, 10.5));
 	EXPECT_FALSE(m.seenFreeRay(c, M_PI, 0.5, 6.5));  // the west wall, x = 0
 	EXPECT_TRUE(m.seenFreeRay(c, M_PI, 0.5, 5.5));
 	EXPECT_FALSE(m.seenFreeRay(c, M_PI / 2, 0.5, 5.2));  // the north wall

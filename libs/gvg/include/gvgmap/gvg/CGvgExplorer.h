@@ -169,7 +169,7 @@ private:
 	    TCandidate& c, const TLocalGvg& L,
 	    const mrpt::math::TPose2D& pose) const;
 	/** Whether no way beyond a dead end at `at` (exit at exitBearing) was
-	 * seen open, within 1.5 x its clearance. */
+	 * seen open, within 1.5 x its clearance + 0.3 m. */
 	bool enclosedDeadEnd(
 	    const mrpt::math::TPoint2D& at, double clearance,
 	    double exitBearing) const;
@@ -278,10 +278,10 @@ private:
 	/** Last time a node was reached or new walls were seen, and the wall
 	 * cells then (a robot touring a seen room is stuck too). */
 	double m_noveltyTime = 0;
+	size_t m_noveltyWalls = 0;
 	/** The robot has been farther than leave_distance + 1 m from the node
 	 * it left: that node is detected again when it comes back. */
 	bool m_wentAway = false;
-	size_t m_noveltyWalls = 0;
 	void checkProgress(const mrpt::math::TPose2D& pose);
 	bool startFrontierTravel(const mrpt::math::TPose2D& pose);
 	/** The end: nothing left to explore (or nothing reachable). */
@@ -296,6 +296,9 @@ private:
 	/** An exit given up with a corridor beyond it, driven into once more
 	 * along the seen free space (frontier mode to a point in it). */
 	bool startExitRetry(const mrpt::math::TPose2D& pose);
+	/** An arrival at a known node where the map has it (no position fix;
+	 * the walls still give the heading). */
+	void arriveFromMap(uint32_t node, const mrpt::math::TPose2D& pose);
 	bool m_retry = false;        //!< the frontier trip is such a retry
 	bool m_retryPassed = false;  //!< it passed the exit's node
 	double m_retryBearing = 0;   //!< [rad] the corridor's direction
