@@ -188,6 +188,15 @@ TEST(gvgmap_explore, realBuildingMaps)
 	}
 	EXPECT_GE(p, 0.85);  // measured: 0.91
 	EXPECT_GE(r, 0.52);  // measured: 0.60
+	// Seed 7 starts in a room whose corners are spurs: the robot must come
+	// back to its first node and go on (it toured the room for 2400 s,
+	// coverage 0.08, when the node just left was never detected again).
+	const auto room = explore(
+	    maps + "lab_intel.png",
+	    {"--resolution", "0.05", "--max-time", "2400", "--seed", "7"}, -1);
+	EXPECT_TRUE(room["complete"].get<bool>());
+	EXPECT_GT(room["coverage"].get<double>(), 0.95);  // measured: 1.00
+	EXPECT_EQ(room["collisions"].get<int>(), 0);
 
 	// Clutter: the robot ends stuck among chairs (see README), sooner or
 	// later with the start (seed 3 is trapped at 0.18), but it never
