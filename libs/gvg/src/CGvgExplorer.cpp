@@ -148,15 +148,15 @@ constexpr double kStuckTime = 60;       // [s]
 // of [open_spaces] cell_size, 0.1 m by default) for kWanderTime is going
 // round what it has seen: stuck too.
 constexpr double kWanderTime = 240;  // [s]
+constexpr size_t kNoveltyCells = 30;
 // [m] beyond leave_distance: a robot this far from the node it left and
 // back at it has come back (it is not still leaving).
 constexpr double kAwayDistance = 1.0;
-constexpr size_t kNoveltyCells = 30;
 constexpr int kFrontierReplans = 3;     // blocked frontier paths per trip
 constexpr double kDropFreeRun = 1.0;    // [m] see stop()
 constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
 constexpr double kRetryMaxPath = 15.0;  // [m] idem
-// [rad] a node's exits closer than this are one branch (as for the way in).
+// [rad] a node's exits closer than this are one branch (the way in too).
 constexpr double kSameExitAngle = 0.6;
 // [m] beyond twice its node's clearance: frontiers this near an exit's
 // way keep it (see frontierBeyond()).
@@ -607,7 +607,7 @@ std::vector<double> CGvgExplorer::exitsOf(
 	// The way we came is an exit even when it was never in view.
 	bool hasBack = false;
 	for (double e : exits)
-		hasBack |= std::abs(wrapToPi(e - back)) < 0.6;
+		hasBack |= std::abs(wrapToPi(e - back)) < kSameExitAngle;
 	if (!hasBack)
 		exits.push_back(back);
 	return exits;
@@ -1076,8 +1076,8 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 bool CGvgExplorer::frontierBeyond(uint32_t node, int exit) const
 {
 	// Frontiers given up (not reached in time, paths blocked) are still
-	// unseen space: an exit towards one is no dead branch.
-	// Along the exit's way while it is seen free (not through walls).
+	// unseen space: an exit towards one is no dead branch. Looked for along
+	// the exit's way while it is seen free (not through walls).
 	const auto& n = m_graph.nodes[node];
 	const double b = n.exits[exit].bearing;
 	const double far = 2 * n.clearance + kFrontierBeyond;
@@ -1644,15 +1644,13 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 	}
 
 	// Track the upcoming meet-point or dead end (odometry frame).
+	const double fromLastNode =
+	    std::hypot(pose.x - m_lastNodePos.x, pose.y - m_lastNodePos.y);
 	const bool justLeft =
-	    m_prevNode >= 0 &&
-	    std::hypot(pose.x - m_lastNodePos.x, pose.y - m_lastNodePos.y) <
-	        m_opts.leave_distance;
+	    m_prevNode >= 0 && fromLastNode < m_opts.leave_distance;
 	// Back at the node just left (a branch into a corner, given up): that
 	// is an arrival too, or the robot tours the place for ever.
-	if (m_prevNode >= 0 &&
-	    std::hypot(pose.x - m_lastNodePos.x, pose.y - m_lastNodePos.y) >
-	        m_opts.leave_distance + kAwayDistance)
+	if (m_prevNode >= 0 && fromLastNode > m_opts.leave_distance + kAwayDistance)
 		m_wentAway = true;
 	std::optional<TCandidate> seen;
 	double seenDist = m_opts.detect_distance;
