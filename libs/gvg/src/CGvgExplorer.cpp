@@ -173,7 +173,16 @@ constexpr double kRidgeTolerance = 0.25;  // [m] equidistance to two obstacles
 // Rays checking that walls close a dead end: +-80 deg about the way on.
 constexpr int kEndSectors = 8;
 constexpr double kEndSectorStep = mrpt::DEG2RAD(10.0);
-constexpr double kOpenSpaceDistance = 1.5;       // [m] nearest obstacle farther
+constexpr double kOpenSpaceDistance = 1.5;  // [m] nearest obstacle farther
+// A dead end this clear is a room's end seen from its door: looked around at
+// before it is recorded (see control()).
+constexpr double kLookClearance = 1.5;  // [m]
+constexpr double kLookedThrough = 1.0;  // [m] no dead end this near a pass
+// [rad] a 180 deg laser has seen all round after half a turn and a bit
+const double kLookTurn = M_PI + mrpt::DEG2RAD(20.0);
+constexpr int kLookViews = 5;  // views of a dead end beyond: the GVG goes on
+// [m] beyond leave_distance: a dead end nearer is a corner of this one
+constexpr double kLookBeyond = 0.5;
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
 const double kWallCoarse = mrpt::DEG2RAD(1.0);   // and its step
 // A junction driven through this far from all its exits has one more.
@@ -506,6 +515,7 @@ void CGvgExplorer::leaveThrough(uint32_t node, int exit)
 	}
 	m_lastNodePos = TPoint2D(n.pose.x, n.pose.y);
 	m_wentAway = false;
+	m_passedThrough = false;
 	m_travelled = 0;
 	m_edgePath.clear();
 }
@@ -1010,6 +1020,103 @@ TPathPursuit pursuePath(
 	return r;
 }
 }  // namespace
+
+namespace
+{
+/** Adds a view of `p` to the clusters of views within `radius`. */
+void addView(
+    std::vector<std::pair<TPoint2D, int>>& clusters, const TPoint2D& p,
+    double radius)
+{
+	for (auto& [q, n] : clusters)
+		if ((q - p).norm() < radius)
+		{
+			q = q + (p - q) * (1.0 / ++n);
+			return;
+		}
+	clusters.push_back({p, 1});
+}
+}  // namespace
+
+void CGvgExplorer::lookStep(
+    const TLocalGvg& L, bool fresh, const TPose2D& pose, double& v, double& w)
+{
+	v = 0;
+	TCandidate& c = *m_look;
+	if (m_lookLastPhi)
+		m_lookTurned += std::abs(wrapToPi(pose.phi - *m_lookLastPhi));
+	m_lookLastPhi = pose.phi;
+	if (fresh)
+	{
+		// Dead ends beyond this one, seen from here (a pocket behind a door
+		// leaf, the two ends of a room): views of the same place, clustered. No
+		// dead end back along the way in: that is the far end of a long room,
+		// past the junction the robot came through, or a place looked through
+		// already.
+		const double back = arrivalBearing(c.position, pose);
+		const double cs = std::cos(pose.phi), sn = std::sin(pose.phi);
+		auto toWorld = [&](const TPoint2D& p)
+		{
+			return TPoint2D(
+			    pose.x + cs * p.x - sn * p.y, pose.y + sn * p.x + cs * p.y);
+		};
+		for (const auto& m : L.deadEnds)
+		{
+			const TPoint2D pw = toWorld(m.position);
+			bool passed = false;
+			for (const auto& q : m_lookedThrough)
+				passed |= (pw - q).norm() < kLookedThrough;
+			if (passed ||
+			    (pw - c.position).norm() <
+			        m_opts.leave_distance + kLookBeyond ||
+			    std::abs(wrapToPi(bearing(c.position, pw) - back)) <
+			        kSameExitAngle ||
+			    !enclosedDeadEnd(
+			        pw, m.clearance, m.exitBearings.front() + pose.phi))
+				continue;
+			addView(m_lookDeadEnds, pw, m_opts.track_distance);
+		}
+	}
+	if (m_lookTurned < kLookTurn)
+	{
+		w = m_opts.max_w;
+		return;
+	}
+	w = 0;
+	TCandidate node = *m_look;
+	m_look.reset();
+	std::vector<TPoint2D> ends;  // seen in enough views
+	for (const auto& [q, n] : m_lookDeadEnds)
+		if (n >= kLookViews)
+			ends.push_back(q);
+	m_lookDeadEnds.clear();
+	if (logger)
+	{
+		std::string seen;
+		for (const auto& q : ends)
+			seen +=
+			    " (" + std::to_string(q.x) + ", " + std::to_string(q.y) + ")";
+		logger(
+		    "looked round at (" + std::to_string(node.position.x) + ", " +
+		    std::to_string(node.position.y) + "): " +
+		    (seen.empty() ? std::string("a dead end")
+		                  : "dead ends beyond at" + seen));
+	}
+	if (ends.size() == 1)
+	{
+		// No node here: the GVG goes on (round a door leaf) to that end.
+		// Two or more are a room's ends: this one is its end too.
+		m_lookedThrough.push_back(node.position);
+		m_passedThrough = true;
+		m_heading = bearing({pose.x, pose.y}, ends.front());
+		m_headingSet = true;
+		m_turning = true;
+		return;
+	}
+	node.exits = exitsOf(node, pose);
+	m_mode = "follow";
+	arrive(node, pose);
+}
 
 void CGvgExplorer::checkProgress(const TPose2D& pose)
 {
@@ -1625,6 +1732,11 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 					b = wrapToPi(b - rel.phi);
 			}
 	}
+	if (m_look)
+	{
+		lookStep(L, recompute, pose, v, w);
+		return;
+	}
 	const double c = std::cos(pose.phi), s = std::sin(pose.phi);
 	auto toWorld = [&](const TPoint2D& p) {
 		return TPoint2D(pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y);
@@ -1674,6 +1786,10 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		if (deadEnd && !enclosedDeadEnd(
 		                   pw, m.clearance, m.exitBearings.front() + pose.phi))
 			return;
+		if (deadEnd)
+			for (const auto& q : m_lookedThrough)
+				if ((pw - q).norm() < kLookedThrough)
+					return;
 		// On a known edge the path goes on: no dead end before its end (a
 		// door niche beside it looks like one).
 		if (deadEnd && !m_travelPath.empty() &&
@@ -1775,6 +1891,21 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		                   m_candidate->seenNear >= 2;
 		if (ready)
 			m_candidate->exits = exitsOf(*m_candidate, pose);
+		// A room's end seen from its door: half of the room is behind the
+		// robot (the GVG may go on round a door leaf). Look round first;
+		// once per edge (one end seen from the other goes on to the first).
+		if (ready && m_candidate->deadEnd &&
+		    m_candidate->clearance >= kLookClearance && !m_passedThrough)
+		{
+			m_look = *m_candidate;
+			m_lookDeadEnds.clear();
+			m_lookTurned = 0;
+			m_lookLastPhi.reset();
+			m_candidate.reset();
+			m_challenger.reset();
+			w = m_opts.max_w;
+			return;
+		}
 		// A junction with fewer than three exits from its branch votes is
 		// not recorded yet (one with only the way in sent the robot back,
 		// its corridors never followed). The pursuit still stops on it:

@@ -181,6 +181,12 @@ private:
 	    const TCandidate& c, const mrpt::math::TPose2D& pose) const;
 	void arrive(const TCandidate& c, const mrpt::math::TPose2D& pose);
 	void control(const TRobotScan& in, double& v, double& w);
+	/** One step of the look round at m_look: turn, collect the dead ends
+	 * fresh local GVGs show beyond it; after a full turn, record the dead
+	 * end, or follow the GVG on to one seen beyond. */
+	void lookStep(
+	    const TLocalGvg& L, bool fresh, const mrpt::math::TPose2D& pose,
+	    double& v, double& w);
 	uint32_t addOrMatchNode(
 	    const TCandidate& c, const mrpt::math::TPose2D& pose, bool& isNew);
 	void leaveThrough(uint32_t node, int exit);
@@ -222,6 +228,17 @@ private:
 	 * candidate only when seen again (one odd scan must not make the robot
 	 * forget the junction it is entering). */
 	std::optional<TCandidate> m_challenger;
+	/** An open-space dead end being looked around at (a full turn in place:
+	 * a 180 deg laser saw only the half ahead of it). */
+	std::optional<TCandidate> m_look;
+	double m_lookTurned = 0;  //!< [rad] turned so far
+	std::optional<double> m_lookLastPhi;
+	/** Dead ends seen beyond it during the turn: position, views. */
+	std::vector<std::pair<mrpt::math::TPoint2D, int>> m_lookDeadEnds;
+	/** Where a look found the GVG going on (odometry frame): no dead end
+	 * there any more. */
+	std::vector<mrpt::math::TPoint2D> m_lookedThrough;
+	bool m_passedThrough = false;  //!< one on the edge being driven
 	std::optional<mrpt::math::TPoint2D> m_lastTarget;  //!< odometry frame
 	TLocalGvg m_gvg;  //!< last computed local GVG, robot frame at m_gvgPose
 	std::optional<mrpt::math::TPose2D> m_gvgPose;
