@@ -196,10 +196,10 @@ TEST(gvgmap_explore, realBuildingMaps)
 		p += in["eval"]["junctions"]["precision"].get<double>() / 3;
 		r += in["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
-	// Every exit explored: seeds 1-10 at 2400 s, 7/10 (README); which seeds
-	// fail changes with any change of the explorer (seed 2 keeps an exit
-	// it cannot drive through, measured).
-	EXPECT_GE(complete, 2);
+	// Every exit explored (seeds 1-10 at 2400 s: 9/10, README). Seed 2
+	// needs the rule for exits given up that lead straight to a known node
+	// (two nodes of one open space): it kept one such exit without it.
+	EXPECT_EQ(complete, 3);
 	EXPECT_GE(p, 0.83);  // measured: 0.86
 	EXPECT_GE(r, 0.52);  // measured: 0.56
 	// Seed 7 starts in a room whose corners are spurs: the robot must come

@@ -161,6 +161,8 @@ constexpr double kSameExitAngle = 0.6;
 // [m] beyond twice its node's clearance: frontiers this near an exit's
 // way keep it (see frontierBeyond()).
 constexpr double kFrontierBeyond = 3.0;
+// An exit given up that points at a known node this well leads there.
+const double kNodeBeyondAngle = mrpt::DEG2RAD(15.0);
 constexpr double kFrontierStep = 0.1;  // [m] samples along the exit's way
 constexpr int kRetryTrips = 3;         // see planToRetry()
 constexpr int kEdgeAmnesties = 3;      // edges given up, tried again
@@ -1204,6 +1206,29 @@ bool CGvgExplorer::frontierBeyond(uint32_t node, int exit) const
 	return false;
 }
 
+std::optional<uint32_t> CGvgExplorer::nodeBeyond(uint32_t node, int exit) const
+{
+	const auto& n = m_graph.nodes[node];
+	const TPoint2D from(n.pose.x, n.pose.y);
+	const double b = n.exits[exit].bearing;
+	const double far = 2 * n.clearance + kFrontierBeyond;
+	for (const auto& m : m_graph.nodes)
+	{
+		const TPoint2D to(m.pose.x, m.pose.y);
+		const double d = (to - from).norm();
+		if (m.id == node || d > far ||
+		    std::abs(wrapToPi(bearing(from, to) - b)) > kNodeBeyondAngle)
+			continue;
+		bool free = true;
+		for (double s = kFrontierStep; s < d && free; s += kFrontierStep)
+			free = m_openSpaces.isFree(
+			    from.x + s * std::cos(b), from.y + s * std::sin(b));
+		if (free)
+			return m.id;
+	}
+	return std::nullopt;
+}
+
 std::optional<double> CGvgExplorer::corridorOf(uint32_t node, int exit) const
 {
 	const auto& n = m_graph.nodes[node];
@@ -1335,6 +1360,27 @@ void CGvgExplorer::stop()
 	// and away from the other exits, well beyond the node's disc: a
 	// corridor the robot could not enter (its bearing may be off).
 	std::map<uint32_t, std::vector<int>> drop;
+	for (const auto& [node, exit] : m_avoidExits)
+	{
+		if (exit < 0 ||
+		    exit >= static_cast<int>(m_graph.nodes[node].exits.size()) ||
+		    m_graph.nodes[node].exits[exit].explored)
+			continue;
+		// It leads straight to a known node through seen space (two nodes
+		// of one open space, the GVG between them never driven): a branch,
+		// and nothing unseen beyond it.
+		if (const auto to = nodeBeyond(node, exit); to)
+		{
+			m_graph.nodes[node].exits[exit].explored = true;
+			if (logger)
+				logger(
+				    "node " + std::to_string(node) + ": exit " +
+				    std::to_string(static_cast<int>(mrpt::RAD2DEG(
+				        m_graph.nodes[node].exits[exit].bearing))) +
+				    " given up leads to node " + std::to_string(*to) +
+				    " in seen space: explored");
+		}
+	}
 	for (const auto& [node, exit] : m_avoidExits)
 		if (exit >= 0 &&
 		    exit < static_cast<int>(m_graph.nodes[node].exits.size()) &&

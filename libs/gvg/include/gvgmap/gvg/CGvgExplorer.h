@@ -310,6 +310,9 @@ private:
 	/** Whether unseen space (a frontier) lies along an exit's bearing, up
 	 * to twice the node's clearance + 3 m. */
 	bool frontierBeyond(uint32_t node, int exit) const;
+	/** The known node an exit leads straight to through seen free space,
+	 * within twice the node's clearance + 3 m, if any. */
+	std::optional<uint32_t> nodeBeyond(uint32_t node, int exit) const;
 	/** An exit given up with a corridor beyond it, driven into once more
 	 * along the seen free space (frontier mode to a point in it). */
 	bool startExitRetry(const mrpt::math::TPose2D& pose);
