@@ -172,15 +172,24 @@ TEST(gvgmap_explore, realBuildingMaps)
 		GTEST_SKIP() << maps
 		             << " absent (../shared/datasets not beside the "
 		                "repository)";
-	const auto fr = explore(
-	    maps + "Freiburg79_scan.png",
-	    {"--resolution", "0.05", "--max-time", "1200"}, -1);
-	EXPECT_EQ(fr["collisions"].get<int>(), 0);
-	EXPECT_TRUE(fr["complete"].get<bool>());        // seeds 1-5: 5/5
-	EXPECT_GT(fr["coverage"].get<double>(), 0.97);  // measured: 1.00
-	const auto& j = fr["eval"]["junctions"];
-	EXPECT_GE(j["precision"].get<double>(), 0.85);  // measured: 0.90
-	EXPECT_GE(j["recall"].get<double>(), 0.75);     // measured: 0.82
+	// Freiburg 079: the mean of three seeds. Each must pass the 0.85 m west
+	// door (seed 2 did not before the robot, blocked by its post, first
+	// steered back onto the GVG).
+	double fp = 0, fr = 0;
+	for (const std::string seed : {"1", "2", "3"})
+	{
+		const auto f = explore(
+		    maps + "Freiburg79_scan.png",
+		    {"--resolution", "0.05", "--max-time", "1200", "--seed", seed}, -1);
+		EXPECT_EQ(f["collisions"].get<int>(), 0) << "seed " << seed;
+		EXPECT_TRUE(f["complete"].get<bool>()) << "seed " << seed;
+		EXPECT_GT(f["coverage"].get<double>(), 0.97)  // measured: 1.00
+		    << "seed " << seed;
+		fp += f["eval"]["junctions"]["precision"].get<double>() / 3;
+		fr += f["eval"]["junctions"]["recall"].get<double>() / 3;
+	}
+	EXPECT_GE(fp, 0.85);  // measured: 0.90
+	EXPECT_GE(fr, 0.75);  // measured: 0.79
 
 	// Intel: the mean of three seeds (single runs swing with the start).
 	double p = 0, r = 0;
@@ -196,11 +205,11 @@ TEST(gvgmap_explore, realBuildingMaps)
 		p += in["eval"]["junctions"]["precision"].get<double>() / 3;
 		r += in["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
-	// Every exit explored (seeds 1-10 at 2400 s: 9/10, README). Seed 2
+	// Every exit explored (seeds 1-10 at 2400 s: 8/10, README). Seed 2
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	EXPECT_GE(p, 0.83);  // measured: 0.86
+	EXPECT_GE(p, 0.83);  // measured: 0.85
 	EXPECT_GE(r, 0.52);  // measured: 0.56
 	// Seed 7 starts in a room whose corners are spurs: the robot must come
 	// back to its first node and go on (it toured the room for 2400 s,
@@ -213,8 +222,9 @@ TEST(gvgmap_explore, realBuildingMaps)
 	EXPECT_EQ(room["collisions"].get<int>(), 0);
 
 	// Clutter: the robot ends stuck among chairs (see README), sooner or
-	// later with the start (seed 3 is trapped at 0.18), but it never
-	// collides and gets beyond its start pocket in most runs.
+	// later with the start, but it never collides and gets beyond its
+	// start pocket (seed 3 was trapped at 0.18 before the robot, blocked,
+	// first steered back onto the GVG).
 	double coverage = 0;
 	for (const std::string seed : {"1", "2", "3", "4", "5"})
 	{
@@ -222,11 +232,11 @@ TEST(gvgmap_explore, realBuildingMaps)
 		    maps + "lab_intel_furnitures.png",
 		    {"--resolution", "0.05", "--max-time", "1500", "--seed", seed}, -1);
 		EXPECT_EQ(fu["collisions"].get<int>(), 0) << "seed " << seed;
-		EXPECT_GT(fu["coverage"].get<double>(), 0.15) << "seed " << seed;
+		EXPECT_GT(fu["coverage"].get<double>(), 0.5) << "seed " << seed;
 		coverage += fu["coverage"].get<double>() / 5;
 	}
-	// measured: 0.68 (0.78, 0.76, 0.18, 0.74, 0.95)
-	EXPECT_GT(coverage, 0.55);
+	// measured: 0.81 (0.93, 0.75, 0.72, 0.84, 0.83)
+	EXPECT_GT(coverage, 0.7);
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

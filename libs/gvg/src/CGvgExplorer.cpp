@@ -292,6 +292,8 @@ TLocalGraph buildLocalGraph(const TLocalGvg& g)
 	return lg;
 }
 
+constexpr double kCentreTime = 3.0;                 // [s] see step()
+constexpr double kCentred = 0.05;                   // [m] idem
 constexpr double kShortSpur = 0.3;                  // [m] see gvgTarget()
 constexpr double kExitAimReached = 0.3;             // [m] see control()
 const double kNeighbourExit = mrpt::DEG2RAD(60.0);  // idem
@@ -316,7 +318,7 @@ double angleOf(const TPoint2D& d)
 
 std::optional<TPoint2D> gvgTarget(
     const TLocalGvg& gvg, double heading, double length,
-    const std::vector<TPoint2D>& stops, double* offset)
+    const std::vector<TPoint2D>& stops, TPoint2D* nearest)
 {
 	const TLocalGraph lg = buildLocalGraph(gvg);
 	// Nearest point of the local GVG to the robot (origin).
@@ -344,8 +346,8 @@ std::optional<TPoint2D> gvgTarget(
 		}
 	if (bi < 0)
 		return std::nullopt;
-	if (offset)
-		*offset = best;
+	if (nearest)
+		*nearest = q;
 	auto isStop = [&](const TPoint2D& p)
 	{
 		for (const auto& s : stops)
@@ -1667,13 +1669,22 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		v = std::min(v, safe);
 		return;
 	}
-	// Blocked for a second (the target lies in a corner, or the robot
-	// faces a wall on a dead end), or creeping for 3 s (the GVG squeezes
-	// between chairs): turn round in place, then go on.
+	// Blocked for a second (the target lies in a corner, the robot faces a
+	// wall on a dead end or a door post beside the doorway), or creeping
+	// for 3 s (the GVG squeezes between chairs): back onto the GVG, else
+	// turn round in place, then go on.
 	m_blockedTime += dt;
 	const bool creeping = safe >= 0.02;
 	v = creeping ? safe : 0;
-	if (m_blockedTime > (creeping ? 3.0 : 1.0))
+	if (m_blockedTime > (creeping ? 3.0 : 1.0) &&
+	    m_centreUntil < in.time - kCentreTime)
+	{
+		// First steer onto the GVG's nearest point for kCentreTime; blocked
+		// again within kCentreTime of that, turn round.
+		m_centreUntil = in.time + kCentreTime;
+		m_blockedTime = 0;
+	}
+	else if (m_blockedTime > (creeping ? 3.0 : 1.0))
 	{
 		m_heading = wrapToPi(m_path.back().phi + M_PI);
 		m_headingSet = true;
@@ -2033,8 +2044,12 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		const TPoint2D t = toRobot(*travel);
 		heading = std::atan2(t.y, t.x);
 	}
-	double offset = 0;
-	auto target = gvgTarget(L, heading, m_opts.lookahead, stops, &offset);
+	TPoint2D nearest;
+	auto target = gvgTarget(L, heading, m_opts.lookahead, stops, &nearest);
+	// Blocked (beside a door post, off its centre line): onto the GVG
+	// first, where the clearance is largest, then on along it.
+	if (target && m_time < m_centreUntil && nearest.norm() > kCentred)
+		target = nearest;
 	if (travel && target &&
 	    std::abs(wrapToPi(std::atan2(target->y, target->x) - heading)) >
 	        kTravelDeviation)

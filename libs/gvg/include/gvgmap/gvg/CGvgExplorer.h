@@ -116,10 +116,11 @@ void steerTowards(
 /** The point `length` ahead along the local GVG pieces from the point
  * nearest to the robot, choosing at forks the branch nearest to `heading`
  * (robot frame) and stopping on any of `stops`. nullopt when there is no
- * local GVG. `offset` receives the distance from the robot to it. */
+ * local GVG. `nearest` receives that nearest point (robot frame). */
 std::optional<mrpt::math::TPoint2D> gvgTarget(
     const TLocalGvg& gvg, double heading, double length,
-    const std::vector<mrpt::math::TPoint2D>& stops, double* offset = nullptr);
+    const std::vector<mrpt::math::TPoint2D>& stops,
+    mrpt::math::TPoint2D* nearest = nullptr);
 
 /** The forward speed allowed for the command (v, w) by obstacle points
  * (robot frame): the free length of the arc it describes before the
@@ -245,6 +246,8 @@ private:
 	laser::TFilteredScan m_scan;  //!< the scan of m_gvg
 	std::vector<mrpt::math::TPose2D> m_path;
 	double m_blockedTime = 0;  //!< [s] forward motion refused by safeSpeed
+	/** [s] until then, blocked: steer onto the nearest GVG point first */
+	double m_centreUntil = -1;
 	/** Near returns (odometry frame) by cell, for safeSpeed */
 	std::map<std::pair<long, long>, mrpt::math::TPoint2D> m_nearObstacles;
 	void rememberObstacles(
