@@ -205,7 +205,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		p += in["eval"]["junctions"]["precision"].get<double>() / 3;
 		r += in["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
-	// Every exit explored (seeds 1-10 at 2400 s: 8/10, README). Seed 2
+	// Every exit explored (seeds 1-10 at 2400 s: 9/10, README). Seed 2
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);

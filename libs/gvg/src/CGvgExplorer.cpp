@@ -1362,27 +1362,27 @@ void CGvgExplorer::stop()
 	// and away from the other exits, well beyond the node's disc: a
 	// corridor the robot could not enter (its bearing may be off).
 	std::map<uint32_t, std::vector<int>> drop;
-	for (const auto& [node, exit] : m_avoidExits)
-	{
-		if (exit < 0 ||
-		    exit >= static_cast<int>(m_graph.nodes[node].exits.size()) ||
-		    m_graph.nodes[node].exits[exit].explored)
-			continue;
-		// It leads straight to a known node through seen space (two nodes
-		// of one open space, the GVG between them never driven): a branch,
-		// and nothing unseen beyond it.
-		if (const auto to = nodeBeyond(node, exit); to)
+	// An exit left (given up, or at a node the planner can no longer
+	// reach) that leads straight to a known node through seen space (two
+	// nodes of one open space, the GVG between them never driven): a
+	// branch, and nothing unseen beyond it.
+	for (auto& n : m_graph.nodes)
+		for (size_t k = 0; k < n.exits.size(); k++)
 		{
-			m_graph.nodes[node].exits[exit].explored = true;
+			if (n.exits[k].explored)
+				continue;
+			const auto to = nodeBeyond(n.id, static_cast<int>(k));
+			if (!to)
+				continue;
+			n.exits[k].explored = true;
 			if (logger)
 				logger(
-				    "node " + std::to_string(node) + ": exit " +
-				    std::to_string(static_cast<int>(mrpt::RAD2DEG(
-				        m_graph.nodes[node].exits[exit].bearing))) +
-				    " given up leads to node " + std::to_string(*to) +
+				    "node " + std::to_string(n.id) + ": exit " +
+				    std::to_string(
+				        static_cast<int>(mrpt::RAD2DEG(n.exits[k].bearing))) +
+				    " leads to node " + std::to_string(*to) +
 				    " in seen space: explored");
 		}
-	}
 	for (const auto& [node, exit] : m_avoidExits)
 		if (exit >= 0 &&
 		    exit < static_cast<int>(m_graph.nodes[node].exits.size()) &&
