@@ -520,6 +520,7 @@ void CGvgExplorer::leaveThrough(uint32_t node, int exit)
 	m_lastNodePos = TPoint2D(n.pose.x, n.pose.y);
 	m_wentAway = false;
 	m_passedThrough = false;
+	m_look.reset();  // a re-plan by the watchdog ends a look round
 	m_travelled = 0;
 	m_edgePath.clear();
 }
