@@ -188,7 +188,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		fp += f["eval"]["junctions"]["precision"].get<double>() / 3;
 		fr += f["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
-	EXPECT_GE(fp, 0.85);  // measured: 0.90
+	EXPECT_GE(fp, 0.85);  // measured: 0.87
 	EXPECT_GE(fr, 0.75);  // measured: 0.79
 
 	// Intel: the mean of three seeds (single runs swing with the start).
@@ -209,8 +209,8 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	EXPECT_GE(p, 0.83);  // measured: 0.85
-	EXPECT_GE(r, 0.52);  // measured: 0.56
+	EXPECT_GE(p, 0.83);  // measured: 0.86
+	EXPECT_GE(r, 0.52);  // measured: 0.55
 	// Seed 7 starts in a room whose corners are spurs: the robot must come
 	// back to its first node and go on (it toured the room for 2400 s,
 	// coverage 0.08, when the node just left was never detected again).
@@ -235,8 +235,8 @@ TEST(gvgmap_explore, realBuildingMaps)
 		EXPECT_GT(fu["coverage"].get<double>(), 0.5) << "seed " << seed;
 		coverage += fu["coverage"].get<double>() / 5;
 	}
-	// measured: 0.81 (0.93, 0.75, 0.72, 0.84, 0.83)
-	EXPECT_GT(coverage, 0.7);
+	// measured: 0.88 (0.98, 0.77, 0.95, 0.92, 0.78)
+	EXPECT_GT(coverage, 0.75);
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

@@ -161,7 +161,7 @@ constexpr double kSameExitAngle = 0.6;
 // [m] beyond twice its node's clearance: frontiers this near an exit's
 // way keep it (see frontierBeyond()).
 constexpr double kFrontierBeyond = 3.0;
-// An exit given up that points at a known node this well leads there.
+// An exit left at the end that points at a known node this well leads there.
 const double kNodeBeyondAngle = mrpt::DEG2RAD(15.0);
 constexpr double kFrontierStep = 0.1;  // [m] samples along the exit's way
 constexpr int kRetryTrips = 3;         // see planToRetry()
@@ -519,8 +519,7 @@ void CGvgExplorer::leaveThrough(uint32_t node, int exit)
 	}
 	m_lastNodePos = TPoint2D(n.pose.x, n.pose.y);
 	m_wentAway = false;
-	m_passedThrough = false;
-	m_look.reset();  // a re-plan by the watchdog ends a look round
+	endLook();
 	m_travelled = 0;
 	m_edgePath.clear();
 }
@@ -1219,13 +1218,13 @@ std::optional<uint32_t> CGvgExplorer::nodeBeyond(uint32_t node, int exit) const
 	{
 		const TPoint2D to(m.pose.x, m.pose.y);
 		const double d = (to - from).norm();
-		if (m.id == node || d > far ||
+		if (m.id == node || d < m_opts.exit_circle_radius || d > far ||
 		    std::abs(wrapToPi(bearing(from, to) - b)) > kNodeBeyondAngle)
 			continue;
+		const TPoint2D u = (to - from) * (1.0 / d);
 		bool free = true;
 		for (double s = kFrontierStep; s < d && free; s += kFrontierStep)
-			free = m_openSpaces.isFree(
-			    from.x + s * std::cos(b), from.y + s * std::sin(b));
+			free = m_openSpaces.isFree(from.x + s * u.x, from.y + s * u.y);
 		if (free)
 			return m.id;
 	}
@@ -1301,6 +1300,7 @@ bool CGvgExplorer::startExitRetry(const TPose2D& pose)
 {
 	if (!m_opts.frontiers.enabled)
 		return false;
+	endLook();
 	// Each exit given up with a corridor beyond it is tried once more,
 	// driving into the corridor over the seen free space.
 	for (const auto& [node, exit] : m_avoidExits)
@@ -1412,10 +1412,18 @@ void CGvgExplorer::stop()
 	m_avoidExits.clear();
 }
 
+void CGvgExplorer::endLook()
+{
+	m_look.reset();
+	m_lookDeadEnds.clear();
+	m_passedThrough = false;
+}
+
 bool CGvgExplorer::startFrontierTravel(const TPose2D& pose)
 {
 	if (!m_opts.frontiers.enabled)
 		return false;
+	endLook();  // a re-plan (watchdog, no exit left) ends a look round
 	m_frontier = nearestFrontier(
 	    m_openSpaces, {pose.x, pose.y}, m_opts.frontiers,
 	    m_opts.openSpaces.free_probability, m_forgetFrontiers);
@@ -1649,6 +1657,10 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 	if (!in.scan)
 		return;
 	rememberObstacles(*in.scan, in.odometry);
+	// Time since the last step, turns in place included (they must not
+	// count as blocked time).
+	const double dt = m_lastStepTime ? in.time - *m_lastStepTime : 0;
+	m_lastStepTime = in.time;
 	// A safety layer under every decision: never drive into what is near.
 	if (v <= 0)
 		return;
@@ -1662,8 +1674,6 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 		near.push_back(q);
 	}
 	const double safe = safeSpeed(near, v, w, m_opts.robot_radius);
-	const double dt = m_lastStepTime ? in.time - *m_lastStepTime : 0;
-	m_lastStepTime = in.time;
 	if (safe >= kCreepSpeed || v < 0.02)
 	{
 		m_blockedTime = 0;
@@ -1677,7 +1687,7 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 	m_blockedTime += dt;
 	const bool creeping = safe >= 0.02;
 	v = creeping ? safe : 0;
-	if (m_blockedTime > (creeping ? 3.0 : 1.0) &&
+	if (m_blockedTime > (creeping ? 3.0 : 1.0) && m_mode != "frontier" &&
 	    m_centreUntil < in.time - kCentreTime)
 	{
 		// First steer onto the GVG's nearest point for kCentreTime; blocked
@@ -2047,14 +2057,16 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 	}
 	TPoint2D nearest;
 	auto target = gvgTarget(L, heading, m_opts.lookahead, stops, &nearest);
-	// Blocked (beside a door post, off its centre line): onto the GVG
-	// first, where the clearance is largest, then on along it.
-	if (target && m_time < m_centreUntil && nearest.norm() > kCentred)
-		target = nearest;
 	if (travel && target &&
 	    std::abs(wrapToPi(std::atan2(target->y, target->x) - heading)) >
 	        kTravelDeviation)
 		target = toRobot(*travel);  // the GVG goes elsewhere: the path
+	// Blocked (beside a door post, off its centre line): onto the GVG
+	// first, where the clearance is largest, then on along it.
+	const bool centring =
+	    target && m_time < m_centreUntil && nearest.norm() > kCentred;
+	if (centring)
+		target = nearest;
 	if (m_mode == "access")
 	{
 		// Gradient ascent on the distance to the nearest obstacle, over the
@@ -2128,7 +2140,7 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 	steerTowards(*target, m_opts, v, w);
 	// Follow curves: the desired heading becomes the GVG direction here,
 	// except right after leaving a node through a chosen exit.
-	if (!justLeft && target->norm() > 0.2)
+	if (!justLeft && !centring && target->norm() > 0.2)
 		m_heading = wrapToPi(pose.phi + std::atan2(target->y, target->x));
 	// Near obstacles: slow down.
 	if (nearestObstacle < m_opts.safety_distance)

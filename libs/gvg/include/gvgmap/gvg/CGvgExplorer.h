@@ -32,6 +32,7 @@
 #include <mrpt/config/CLoadableOptions.h>
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -182,8 +183,11 @@ private:
 	    const TCandidate& c, const mrpt::math::TPose2D& pose) const;
 	void arrive(const TCandidate& c, const mrpt::math::TPose2D& pose);
 	void control(const TRobotScan& in, double& v, double& w);
+	/** Ends a look round and the once-per-edge pass through (a new edge, a
+	 * re-plan). */
+	void endLook();
 	/** One step of the look round at m_look: turn, collect the dead ends
-	 * fresh local GVGs show beyond it; after a full turn, record the dead
+	 * fresh local GVGs show beyond it; after about 200 deg, record the dead
 	 * end, or follow the GVG on to one seen beyond. */
 	void lookStep(
 	    const TLocalGvg& L, bool fresh, const mrpt::math::TPose2D& pose,
@@ -229,7 +233,7 @@ private:
 	 * candidate only when seen again (one odd scan must not make the robot
 	 * forget the junction it is entering). */
 	std::optional<TCandidate> m_challenger;
-	/** An open-space dead end being looked around at (a full turn in place:
+	/** An open-space dead end being looked around at (200 deg in place:
 	 * a 180 deg laser saw only the half ahead of it). */
 	std::optional<TCandidate> m_look;
 	double m_lookTurned = 0;  //!< [rad] turned so far
@@ -247,7 +251,7 @@ private:
 	std::vector<mrpt::math::TPose2D> m_path;
 	double m_blockedTime = 0;  //!< [s] forward motion refused by safeSpeed
 	/** [s] until then, blocked: steer onto the nearest GVG point first */
-	double m_centreUntil = -1;
+	double m_centreUntil = -std::numeric_limits<double>::infinity();
 	/** Near returns (odometry frame) by cell, for safeSpeed */
 	std::map<std::pair<long, long>, mrpt::math::TPoint2D> m_nearObstacles;
 	void rememberObstacles(
