@@ -1053,10 +1053,9 @@ void CGvgExplorer::lookStep(
 	if (fresh)
 	{
 		// Dead ends beyond this one, seen from here (a pocket behind a door
-		// leaf, the two ends of a room): views of the same place, clustered. No
-		// dead end back along the way in: that is the far end of a long room,
-		// past the junction the robot came through, or a place looked through
-		// already.
+		// leaf): views of the same place, clustered. None back along the way
+		// in (the far end of a long room, past the junction the robot came
+		// through), none where a look went on already.
 		const double back = arrivalBearing(c.position, pose);
 		const double cs = std::cos(pose.phi), sn = std::sin(pose.phi);
 		auto toWorld = [&](const TPoint2D& p)
@@ -1067,10 +1066,7 @@ void CGvgExplorer::lookStep(
 		for (const auto& m : L.deadEnds)
 		{
 			const TPoint2D pw = toWorld(m.position);
-			bool passed = false;
-			for (const auto& q : m_lookedThrough)
-				passed |= (pw - q).norm() < kLookedThrough;
-			if (passed ||
+			if (lookedThrough(pw) ||
 			    (pw - c.position).norm() <
 			        m_opts.leave_distance + kLookBeyond ||
 			    std::abs(wrapToPi(bearing(c.position, pw) - back)) <
@@ -1109,7 +1105,6 @@ void CGvgExplorer::lookStep(
 	if (ends.size() == 1)
 	{
 		// No node here: the GVG goes on (round a door leaf) to that end.
-		// Two or more are a room's ends: this one is its end too.
 		m_lookedThrough.push_back(node.position);
 		m_passedThrough = true;
 		m_heading = bearing({pose.x, pose.y}, ends.front());
@@ -1117,6 +1112,7 @@ void CGvgExplorer::lookStep(
 		m_turning = true;
 		return;
 	}
+	// None, or two or more (a room's ends): this one is an end too.
 	node.exits = exitsOf(node, pose);
 	m_mode = "follow";
 	arrive(node, pose);
@@ -1356,13 +1352,6 @@ void CGvgExplorer::stop()
 	m_mode = "done";
 	if (!m_opts.frontiers.enabled)
 		return;
-	// No frontier is left: the space beyond an exit given up (the robot set
-	// off through it twice and the GVG led elsewhere) is seen. It was no
-	// branch: dropped, so that the map does not claim a way on.
-	// Kept (unexplored) when the free space goes on, around its bearing
-	// and away from the other exits, well beyond the node's disc: a
-	// corridor the robot could not enter (its bearing may be off).
-	std::map<uint32_t, std::vector<int>> drop;
 	// An exit left (given up, or at a node the planner can no longer
 	// reach) that leads straight to a known node through seen space (two
 	// nodes of one open space, the GVG between them never driven): a
@@ -1384,6 +1373,13 @@ void CGvgExplorer::stop()
 				    " leads to node " + std::to_string(*to) +
 				    " in seen space: explored");
 		}
+	// No frontier is left: the space beyond an exit given up (the robot set
+	// off through it twice and the GVG led elsewhere) is seen. It was no
+	// branch: dropped, so that the map does not claim a way on.
+	// Kept (unexplored) when the free space goes on, around its bearing
+	// and away from the other exits, well beyond the node's disc: a
+	// corridor the robot could not enter (its bearing may be off).
+	std::map<uint32_t, std::vector<int>> drop;
 	for (const auto& [node, exit] : m_avoidExits)
 		if (exit >= 0 &&
 		    exit < static_cast<int>(m_graph.nodes[node].exits.size()) &&
@@ -1410,6 +1406,14 @@ void CGvgExplorer::stop()
 		    m_opts.open_space_clearance);
 	}
 	m_avoidExits.clear();
+}
+
+bool CGvgExplorer::lookedThrough(const TPoint2D& p) const
+{
+	for (const auto& q : m_lookedThrough)
+		if ((p - q).norm() < kLookedThrough)
+			return true;
+	return false;
 }
 
 void CGvgExplorer::endLook()
@@ -1687,15 +1691,16 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 	m_blockedTime += dt;
 	const bool creeping = safe >= 0.02;
 	v = creeping ? safe : 0;
-	if (m_blockedTime > (creeping ? 3.0 : 1.0) && m_mode != "frontier" &&
-	    m_centreUntil < in.time - kCentreTime)
+	if (m_blockedTime <= (creeping ? 3.0 : 1.0))
+		return;
+	if (m_mode != "frontier" && m_centreUntil < in.time - kCentreTime)
 	{
 		// First steer onto the GVG's nearest point for kCentreTime; blocked
 		// again within kCentreTime of that, turn round.
 		m_centreUntil = in.time + kCentreTime;
 		m_blockedTime = 0;
 	}
-	else if (m_blockedTime > (creeping ? 3.0 : 1.0))
+	else
 	{
 		m_heading = wrapToPi(m_path.back().phi + M_PI);
 		m_headingSet = true;
@@ -1854,10 +1859,8 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		if (deadEnd && !enclosedDeadEnd(
 		                   pw, m.clearance, m.exitBearings.front() + pose.phi))
 			return;
-		if (deadEnd)
-			for (const auto& q : m_lookedThrough)
-				if ((pw - q).norm() < kLookedThrough)
-					return;
+		if (deadEnd && lookedThrough(pw))
+			return;
 		// On a known edge the path goes on: no dead end before its end (a
 		// door niche beside it looks like one).
 		if (deadEnd && !m_travelPath.empty() &&

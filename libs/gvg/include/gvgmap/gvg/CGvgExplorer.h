@@ -186,6 +186,8 @@ private:
 	/** Ends a look round and the once-per-edge pass through (a new edge, a
 	 * re-plan). */
 	void endLook();
+	/** Whether `p` is where a look round found the GVG going on. */
+	bool lookedThrough(const mrpt::math::TPoint2D& p) const;
 	/** One step of the look round at m_look: turn, collect the dead ends
 	 * fresh local GVGs show beyond it; after about 200 deg, record the dead
 	 * end, or follow the GVG on to one seen beyond. */
