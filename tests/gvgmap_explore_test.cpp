@@ -214,29 +214,34 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// Seed 7 starts in a room whose corners are spurs: the robot must come
 	// back to its first node and go on (it toured the room for 2400 s,
 	// coverage 0.08, when the node just left was never detected again).
-	const auto room = explore(
-	    maps + "lab_intel.png",
-	    {"--resolution", "0.05", "--max-time", "2400", "--seed", "7"}, -1);
-	EXPECT_TRUE(room["complete"].get<bool>());
-	EXPECT_GT(room["coverage"].get<double>(), 0.95);  // measured: 1.00
-	EXPECT_EQ(room["collisions"].get<int>(), 0);
+	// Seed 9 gives up the only edge of its start node: the exit left there
+	// is driven to over the seen space (it was left unexplored before).
+	for (const std::string seed : {"7", "9"})
+	{
+		const auto in = explore(
+		    maps + "lab_intel.png",
+		    {"--resolution", "0.05", "--max-time", "2400", "--seed", seed}, -1);
+		EXPECT_TRUE(in["complete"].get<bool>()) << "seed " << seed;
+		EXPECT_GT(in["coverage"].get<double>(), 0.95)  // measured: 1.00
+		    << "seed " << seed;
+		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
+	}
 
-	// Clutter: the robot ends stuck among chairs (see README), sooner or
-	// later with the start, but it never collides and gets beyond its
-	// start pocket (seed 3 was trapped at 0.18 before the robot, blocked,
-	// first steered back onto the GVG).
-	double coverage = 0;
+	// Clutter: no collision, the floor covered, and two runs of five
+	// complete. The others end with exits among tables and chairs: the
+	// odometry is metres off by then (see README).
+	int furnitureComplete = 0;
 	for (const std::string seed : {"1", "2", "3", "4", "5"})
 	{
 		const auto fu = explore(
 		    maps + "lab_intel_furnitures.png",
-		    {"--resolution", "0.05", "--max-time", "1500", "--seed", seed}, -1);
+		    {"--resolution", "0.05", "--max-time", "5000", "--seed", seed}, -1);
 		EXPECT_EQ(fu["collisions"].get<int>(), 0) << "seed " << seed;
-		EXPECT_GT(fu["coverage"].get<double>(), 0.5) << "seed " << seed;
-		coverage += fu["coverage"].get<double>() / 5;
+		// measured: 0.982, 0.984, 0.998, 0.984, 0.998
+		EXPECT_GT(fu["coverage"].get<double>(), 0.97) << "seed " << seed;
+		furnitureComplete += fu["complete"].get<bool>() ? 1 : 0;
 	}
-	// measured: 0.88 (0.98, 0.77, 0.95, 0.92, 0.78)
-	EXPECT_GT(coverage, 0.75);
+	EXPECT_GE(furnitureComplete, 2);  // measured: seeds 4 and 5
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

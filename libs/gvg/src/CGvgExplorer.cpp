@@ -960,7 +960,8 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		}
 		if (!plan)
 		{
-			stop();
+			if (!startExitReturn(pose))
+				stop();
 			return;
 		}
 		if (logger)
@@ -1176,7 +1177,8 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 		arriveFromMap(static_cast<uint32_t>(m_prevNode), pose);
 		return;
 	}
-	if (!startFrontierTravel(pose) && !startExitRetry(pose))
+	if (!startFrontierTravel(pose) && !startExitRetry(pose) &&
+	    !startExitReturn(pose))
 		stop();
 }
 
@@ -1241,7 +1243,9 @@ std::optional<double> CGvgExplorer::corridorOf(uint32_t node, int exit) const
 			    std::abs(wrapToPi(b - n.exits[k].bearing)) < kOtherExitAngle;
 		if (other)
 			continue;
-		if (m_openSpaces.seenFreeRay({n.pose.x, n.pose.y}, b, 0, far))
+		// As wide as the robot: not the gaps between table legs.
+		if (m_openSpaces.seenFreeBand(
+		        {n.pose.x, n.pose.y}, b, 0, far, m_opts.robot_radius))
 			return b;
 	}
 	return std::nullopt;
@@ -1316,34 +1320,78 @@ bool CGvgExplorer::startExitRetry(const TPose2D& pose)
 		// would bend the whole layout.
 		if (!path || path->length > kRetryMaxPath)
 			continue;
-		m_retriedExits.insert({node, exit});
-		if (logger)
-			logger(
-			    "t=" + std::to_string(static_cast<int>(m_time)) + " exit " +
-			    std::to_string(static_cast<int>(mrpt::RAD2DEG(*b))) +
-			    " of node " + std::to_string(node) +
-			    " tried again over the seen space");
-		m_frontier = std::move(path);
-		m_mode = "frontier";
-		m_retry = true;
-		m_retryPassed = false;
-		m_retryBearing = *b;
-		m_frontierTrip = false;
-		m_frontierReplans = kFrontierReplans;  // blocked: no other plan
-		m_frontierIndex = 0;
-		m_frontierStart = m_frontierChecked = m_time;
-		m_candidate.reset();
-		m_challenger.reset();
-		m_travelPath.clear();
-		m_turning = false;
-		// The edge found will start at that node, through that exit.
-		m_prevNode = static_cast<int>(node);
-		m_prevExit = exit;
-		m_lastNodePos = TPoint2D(n.pose.x, n.pose.y);
-		m_wentAway = false;
+		beginRetryTrip(
+		    node, exit, *b, std::move(*path),
+		    "tried again over the seen space");
 		return true;
 	}
 	return false;
+}
+
+bool CGvgExplorer::startExitReturn(const TPose2D& pose)
+{
+	if (!m_opts.frontiers.enabled)
+		return false;
+	endLook();
+	// The last resort before stopping with exits left that the graph no
+	// longer leads to (its edges there given up): the nearest one over the
+	// seen free space, whatever the distance, once each. Its node is where
+	// the map has it, so the drift makes this a worse start than a retry.
+	std::optional<TFrontierPath> best;
+	std::pair<uint32_t, int> chosen;
+	for (const auto& n : m_graph.nodes)
+		for (size_t k = 0; k < n.exits.size(); k++)
+		{
+			const std::pair<uint32_t, int> ne(n.id, static_cast<int>(k));
+			if (n.exits[k].explored || m_retriedExits.count(ne))
+				continue;
+			auto path = pathTo(
+			    m_openSpaces, {pose.x, pose.y}, {n.pose.x, n.pose.y},
+			    m_opts.frontiers, m_opts.openSpaces.free_probability);
+			if (path && (!best || path->length < best->length))
+			{
+				best = std::move(path);
+				chosen = ne;
+			}
+		}
+	if (!best)
+		return false;
+	const auto& [node, exit] = chosen;
+	beginRetryTrip(
+	    node, exit, m_graph.nodes[node].exits[exit].bearing, std::move(*best),
+	    "out of reach over the graph: driven to over the seen space");
+	return true;
+}
+
+void CGvgExplorer::beginRetryTrip(
+    uint32_t node, int exit, double bearing, TFrontierPath path,
+    const std::string& why)
+{
+	const auto& n = m_graph.nodes[node];
+	m_retriedExits.insert({node, exit});
+	if (logger)
+		logger(
+		    "t=" + std::to_string(static_cast<int>(m_time)) + " exit " +
+		    std::to_string(static_cast<int>(mrpt::RAD2DEG(bearing))) +
+		    " of node " + std::to_string(node) + " " + why);
+	m_frontier = std::move(path);
+	m_mode = "frontier";
+	m_retry = true;
+	m_retryPassed = false;
+	m_retryBearing = bearing;
+	m_frontierTrip = false;
+	m_frontierReplans = kFrontierReplans;  // blocked: no other plan
+	m_frontierIndex = 0;
+	m_frontierStart = m_frontierChecked = m_time;
+	m_candidate.reset();
+	m_challenger.reset();
+	m_travelPath.clear();
+	m_turning = false;
+	// The edge found will start at that node, through that exit.
+	m_prevNode = static_cast<int>(node);
+	m_prevExit = exit;
+	m_lastNodePos = TPoint2D(n.pose.x, n.pose.y);
+	m_wentAway = false;
 }
 
 void CGvgExplorer::stop()

@@ -117,6 +117,19 @@ bool COpenSpaceMapper::seenFreeRay(
 	return true;
 }
 
+bool COpenSpaceMapper::seenFreeBand(
+    const TPoint2D& p, double bearing, double d0, double d1,
+    double halfWidth) const
+{
+	const int n = static_cast<int>(std::ceil(halfWidth / m_opts.cell_size));
+	const double side = n > 0 ? halfWidth / n : 0;
+	const TPoint2D normal(-std::sin(bearing), std::cos(bearing));
+	for (int k = -n; k <= n; k++)
+		if (!seenFreeRay(p + normal * (k * side), bearing, d0, d1))
+			return false;
+	return true;
+}
+
 bool COpenSpaceMapper::isFree(double x, double y) const
 {
 	const int cx = m_grid.x2idx(static_cast<float>(x));

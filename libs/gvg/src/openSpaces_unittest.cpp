@@ -172,3 +172,16 @@ TEST(openSpaces, seenFreeRaysStopAtWallsAndTheUnseen)
 	EXPECT_TRUE(m.seenFreeRay(c, std::atan2(5, 6), 0.5, 7.0));
 	EXPECT_FALSE(m.seenFreeRay(c, std::atan2(5, 6), 0.5, 8.2));
 }
+
+TEST(openSpaces, seenFreeBandsNeedTheirWidth)
+{
+	const auto m = lookRound(hall(false), {{6, 5}});
+	// Into the 2 m wide corridor (x = 12.5 to 15.5) on its axis: a band as
+	// wide as the robot is free, one wider than the corridor is not.
+	EXPECT_TRUE(m.seenFreeBand({6, 5}, 0.0, 6.5, 9.5, 0.25));
+	EXPECT_FALSE(m.seenFreeBand({6, 5}, 0.0, 6.5, 9.5, 1.2));
+	// 0.3 m off the south wall the ray is free, a 0.8 m band is not.
+	EXPECT_TRUE(m.seenFreeRay({2, 0.3}, 0.0, 0, 8));
+	EXPECT_FALSE(m.seenFreeBand({2, 0.3}, 0.0, 0, 8, 0.4));
+	EXPECT_TRUE(m.seenFreeBand({2, 0.6}, 0.0, 0, 8, 0.4));
+}

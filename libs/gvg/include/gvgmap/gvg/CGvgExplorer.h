@@ -325,6 +325,14 @@ private:
 	/** An exit given up with a corridor beyond it, driven into once more
 	 * along the seen free space (frontier mode to a point in it). */
 	bool startExitRetry(const mrpt::math::TPose2D& pose);
+	/** An unexplored exit the graph no longer leads to, driven to over the
+	 * seen free space (the nearest, each once): before stop(). */
+	bool startExitReturn(const mrpt::math::TPose2D& pose);
+	/** Frontier mode to `path`'s end, then on along `bearing`: the edge
+	 * found starts at `node` through `exit`. */
+	void beginRetryTrip(
+	    uint32_t node, int exit, double bearing, TFrontierPath path,
+	    const std::string& why);
 	/** An arrival at a known node where the map has it (no position fix;
 	 * the walls still give the heading). */
 	void arriveFromMap(uint32_t node, const mrpt::math::TPose2D& pose);

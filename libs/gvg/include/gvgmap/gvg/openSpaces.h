@@ -71,6 +71,11 @@ public:
 	bool seenFreeRay(
 	    const mrpt::math::TPoint2D& p, double bearing, double d0,
 	    double d1) const;
+	/** seenFreeRay() for every ray parallel to it within halfWidth (one per
+	 * cell): a way that wide is known to be open. */
+	bool seenFreeBand(
+	    const mrpt::math::TPoint2D& p, double bearing, double d0, double d1,
+	    double halfWidth) const;
 	/** Whether the cell of (x, y) was seen free and holds no return. */
 	bool isFree(double x, double y) const;
 	/** Marks the cell of (x, y) as holding a return (an obstacle seen by
