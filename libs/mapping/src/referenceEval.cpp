@@ -89,7 +89,23 @@ std::string evalToJson(const TReferenceEval& e, const TReferenceEvalOptions& o)
 	  << ",\n  \"recall\": " << jsonNumber(st.recall)
 	  << ",\n  \"f1\": " << jsonNumber(st.f1)
 	  << ",\n  \"median_error_m\": " << jsonNumber(st.median_error)
-	  << ",\n  \"max_error_m\": " << jsonNumber(st.max_error) << "\n}\n";
+	  << ",\n  \"max_error_m\": " << jsonNumber(st.max_error);
+	// The points themselves, map frame, and the pairs: to see the misses.
+	const auto points = [&](const char* name, const auto& pts)
+	{
+		s << ",\n  \"" << name << "\": [";
+		for (size_t i = 0; i < pts.size(); i++)
+			s << (i ? ", " : "") << "[" << jsonNumber(pts[i].x) << ", "
+			  << jsonNumber(pts[i].y) << "]";
+		s << "]";
+	};
+	points("reference_points", e.reference);
+	points("detected_points", e.detected);
+	s << ",\n  \"matches\": [";
+	for (size_t i = 0; i < st.matches.size(); i++)
+		s << (i ? ", " : "") << "[" << st.matches[i].first << ", "
+		  << st.matches[i].second << "]";
+	s << "]\n}\n";
 	return s.str();
 }
 
