@@ -5,8 +5,10 @@
 #include <gvgmap/mapping/CMapBuilderApp.h>
 #include <gvgmap/mapping/referenceEval.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 namespace
 {
@@ -32,7 +34,23 @@ void evaluate(const TCase& c)
 	const auto r = app.run(log, out);
 	EXPECT_FALSE(r.partial) << r.error;
 	const auto ev = gvgmap::mapping::evaluateAgainstLog(r.graph, log);
-	std::ofstream(out + "/eval.json") << gvgmap::mapping::evalToJson(ev, {});
+	const std::string text = gvgmap::mapping::evalToJson(ev, {});
+	std::ofstream(out + "/eval.json") << text;
+	// The JSON lists the points and pairs: every pair within the radius.
+	const auto j = nlohmann::json::parse(text);
+	ASSERT_EQ(j["reference_points"].size(), ev.reference.size());
+	ASSERT_EQ(j["detected_points"].size(), ev.detected.size());
+	ASSERT_EQ(j["matches"].size(), ev.stats.true_positives);
+	for (const auto& m : j["matches"])
+	{
+		const auto& d = j["detected_points"][m[0].get<size_t>()];
+		const auto& ref = j["reference_points"][m[1].get<size_t>()];
+		EXPECT_LE(
+		    std::hypot(
+		        d[0].get<double>() - ref[0].get<double>(),
+		        d[1].get<double>() - ref[1].get<double>()),
+		    1.0);
+	}
 	std::cout << c.log << ": precision " << ev.stats.precision << " recall "
 	          << ev.stats.recall << " (" << ev.detected.size() << " detected, "
 	          << ev.reference.size() << " reference), median error "
