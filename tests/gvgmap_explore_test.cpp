@@ -227,9 +227,10 @@ TEST(gvgmap_explore, realBuildingMaps)
 		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
 	}
 
-	// Clutter: no collision, the floor covered, and two runs of five
-	// complete. The others end with exits among tables and chairs: the
-	// odometry is metres off by then (see README).
+	// Clutter: no collision, the floor covered, and three runs of five
+	// complete (seed 3 needs the rule that drops exits left between table
+	// legs, with nothing unseen beyond). The others end with exits among
+	// tables and chairs: the odometry is metres off by then (see README).
 	int furnitureComplete = 0;
 	for (const std::string seed : {"1", "2", "3", "4", "5"})
 	{
@@ -241,7 +242,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		EXPECT_GT(fu["coverage"].get<double>(), 0.97) << "seed " << seed;
 		furnitureComplete += fu["complete"].get<bool>() ? 1 : 0;
 	}
-	EXPECT_GE(furnitureComplete, 2);  // measured: seeds 4 and 5
+	EXPECT_GE(furnitureComplete, 3);  // measured: seeds 3, 4 and 5
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

@@ -1421,19 +1421,24 @@ void CGvgExplorer::stop()
 				    " leads to node " + std::to_string(*to) +
 				    " in seen space: explored");
 		}
-	// No frontier is left: the space beyond an exit given up (the robot set
-	// off through it twice and the GVG led elsewhere) is seen. It was no
-	// branch: dropped, so that the map does not claim a way on.
-	// Kept (unexplored) when the free space goes on, around its bearing
-	// and away from the other exits, well beyond the node's disc: a
-	// corridor the robot could not enter (its bearing may be off).
+	// No frontier is left, and no exit left is reachable any more, over the
+	// graph or the seen space: the space beyond an exit given up (the robot
+	// set off through it twice and the GVG led elsewhere) or never reached
+	// (between table legs) is seen. It was no branch: dropped, so that the
+	// map does not claim a way on.
+	// Kept (unexplored) when the free space goes on, as wide as the robot,
+	// around its bearing and away from the other exits, well beyond the
+	// node's disc: a corridor the robot could not enter (its bearing may be
+	// off); or when unseen space lies along it.
 	std::map<uint32_t, std::vector<int>> drop;
-	for (const auto& [node, exit] : m_avoidExits)
-		if (exit >= 0 &&
-		    exit < static_cast<int>(m_graph.nodes[node].exits.size()) &&
-		    !m_graph.nodes[node].exits[exit].explored &&
-		    !corridorOf(node, exit) && !frontierBeyond(node, exit))
-			drop[node].push_back(exit);
+	for (const auto& n : m_graph.nodes)
+		for (size_t k = 0; k < n.exits.size(); k++)
+		{
+			const int exit = static_cast<int>(k);
+			if (!n.exits[k].explored && !corridorOf(n.id, exit) &&
+			    !frontierBeyond(n.id, exit))
+				drop[n.id].push_back(exit);
+		}
 	for (auto& [node, exits] : drop)
 	{
 		auto& n = m_graph.nodes[node];
@@ -1445,7 +1450,7 @@ void CGvgExplorer::stop()
 				    "node " + std::to_string(node) + ": exit " +
 				    std::to_string(
 				        static_cast<int>(mrpt::RAD2DEG(n.exits[k].bearing))) +
-				    " given up in seen space: dropped");
+				    " left in seen space: dropped");
 			n.exits.erase(n.exits.begin() + k);
 		}
 		n.degree = static_cast<uint32_t>(n.exits.size());
