@@ -1375,18 +1375,11 @@ void CGvgExplorer::beginRetryTrip(
 		    std::to_string(static_cast<int>(mrpt::RAD2DEG(bearing))) +
 		    " of node " + std::to_string(node) + " " + why);
 	m_frontier = std::move(path);
-	m_mode = "frontier";
+	beginFrontierMode(kFrontierReplans);  // blocked: no other plan
 	m_retry = true;
 	m_retryPassed = false;
 	m_retryBearing = bearing;
 	m_frontierTrip = false;
-	m_frontierReplans = kFrontierReplans;  // blocked: no other plan
-	m_frontierIndex = 0;
-	m_frontierStart = m_frontierChecked = m_time;
-	m_candidate.reset();
-	m_challenger.reset();
-	m_travelPath.clear();
-	m_turning = false;
 	// The edge found will start at that node, through that exit.
 	m_prevNode = static_cast<int>(node);
 	m_prevExit = exit;
@@ -1493,16 +1486,21 @@ bool CGvgExplorer::startFrontierTravel(const TPose2D& pose)
 		    std::to_string(m_frontier->frontier.x) + ", " +
 		    std::to_string(m_frontier->frontier.y) + "), " +
 		    std::to_string(m_frontier->length) + " m away");
-	m_mode = "frontier";
+	beginFrontierMode(0);
 	m_frontierTrip = true;
-	m_frontierReplans = 0;
+	return true;
+}
+
+void CGvgExplorer::beginFrontierMode(int replansUsed)
+{
+	m_mode = "frontier";
+	m_frontierReplans = replansUsed;
 	m_frontierIndex = 0;
 	m_frontierStart = m_frontierChecked = m_time;
 	m_candidate.reset();
 	m_challenger.reset();
 	m_travelPath.clear();
 	m_turning = false;
-	return true;
 }
 
 void CGvgExplorer::endFrontierTravel(const TPose2D& pose)

@@ -310,6 +310,9 @@ private:
 	bool m_wentAway = false;
 	void checkProgress(const mrpt::math::TPose2D& pose);
 	bool startFrontierTravel(const mrpt::math::TPose2D& pose);
+	/** Frontier mode along m_frontier from its start, with `replansUsed` of
+	 * the blocked-path re-plans already used. */
+	void beginFrontierMode(int replansUsed);
 	/** The end: nothing left to explore (or nothing reachable). */
 	void stop();
 	/** The bearing near an exit of `node` along which the seen free space
