@@ -10,6 +10,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "refinedCircles.h"
+
 namespace gvgmap::gvg
 {
 using mrpt::math::TPoint2D;
@@ -247,7 +249,7 @@ private:
  * calls (one set per thread): ~20% of its time was malloc and free. */
 struct TWorkspace
 {
-	bp::default_voronoi_builder builder;
+	TRefinedVoronoiBuilder builder;  // see refinedCircles.h
 	bp::voronoi_diagram<double> vd;
 	std::vector<ISegment> segs;
 	std::vector<IPoint> points;

@@ -15,10 +15,11 @@
  *     degree-3 vertices unless perfectly symmetric);
  *  4. each meet-point gets the bearings of its branches (its exits), and
  *     closed leaves with a large clearance are dead ends.
- * Costs 130-300 us for a real 361-beam scan (20-40 sites), ~80% of it in
+ * Costs 90-170 us for a real 361-beam scan (20-40 sites), most of it in
  * Boost's construction: its floating-point error bound is too loose for
- * every point-segment-segment circle event of the SENA and Freiburg 079
- * logs, which then take its big-integer path. See README, Performance. */
+ * every point-segment-segment circle event of real scans; those are
+ * refined in long double first (src/refinedCircles.h), and only the few
+ * left take its big-integer path. See README, Performance. */
 #pragma once
 
 #include <gvgmap/laser/segmentation.h>
