@@ -16,7 +16,9 @@
  * sites' coordinates when it is nearer zero (Boost's own limit for its
  * double estimate is 64 ulps); otherwise, and for the other event kinds,
  * Boost's big-integer functor runs as before. 95-99 % of the events are
- * certified on real scans; the local GVGs are the same to 1e-9 m.
+ * certified on real scans (x86-64); the local GVGs are the same to 1e-9 m.
+ * Where long double is only a double, fewer are certified: the same
+ * diagrams, more of them through Boost's big-integer path.
  *
  * Plugged in through the builder's traits: TRefinedCircleTraits is Boost's
  * int32 traits under another name, and the big-integer circle functor of
