@@ -17,8 +17,8 @@
  * double estimate is 64 ulps); otherwise, and for the other event kinds,
  * Boost's big-integer functor runs as before. 95-99 % of the events are
  * certified on real scans (x86-64); the local GVGs are the same to 1e-9 m.
- * Where long double is only a double, fewer are certified: the same
- * diagrams, more of them through Boost's big-integer path.
+ * Where long double is only a double, fewer are certified and more go
+ * through Boost's big-integer path (the bound still holds).
  *
  * Plugged in through the builder's traits: TRefinedCircleTraits is Boost's
  * int32 traits under another name, and the big-integer circle functor of
