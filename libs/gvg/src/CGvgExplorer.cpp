@@ -1337,23 +1337,27 @@ bool CGvgExplorer::startExitReturn(const TPose2D& pose)
 	// longer leads to (its edges there given up): the nearest one over the
 	// seen free space, whatever the distance, once each. Its node is where
 	// the map has it, so the drift makes this a worse start than a retry.
+	// One grid path per node (to the node), for its first such exit.
 	std::optional<TFrontierPath> best;
 	std::pair<uint32_t, int> chosen;
 	for (const auto& n : m_graph.nodes)
-		for (size_t k = 0; k < n.exits.size(); k++)
+	{
+		int exit = -1;
+		for (size_t k = 0; k < n.exits.size() && exit < 0; k++)
+			if (!n.exits[k].explored &&
+			    !m_retriedExits.count({n.id, static_cast<int>(k)}))
+				exit = static_cast<int>(k);
+		if (exit < 0)
+			continue;
+		auto path = pathTo(
+		    m_openSpaces, {pose.x, pose.y}, {n.pose.x, n.pose.y},
+		    m_opts.frontiers, m_opts.openSpaces.free_probability);
+		if (path && (!best || path->length < best->length))
 		{
-			const std::pair<uint32_t, int> ne(n.id, static_cast<int>(k));
-			if (n.exits[k].explored || m_retriedExits.count(ne))
-				continue;
-			auto path = pathTo(
-			    m_openSpaces, {pose.x, pose.y}, {n.pose.x, n.pose.y},
-			    m_opts.frontiers, m_opts.openSpaces.free_probability);
-			if (path && (!best || path->length < best->length))
-			{
-				best = std::move(path);
-				chosen = ne;
-			}
+			best = std::move(path);
+			chosen = {n.id, exit};
 		}
+	}
 	if (!best)
 		return false;
 	const auto& [node, exit] = chosen;

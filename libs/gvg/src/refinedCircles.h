@@ -76,6 +76,15 @@ inline TConstraint pointConstraint(const TSite& s)
 	return c;
 }
 
+/** The unit direction of segment site s. */
+inline std::array<ld, 2> direction(const TSite& s)
+{
+	const ld dx = static_cast<ld>(s.x1()) - s.x0();
+	const ld dy = static_cast<ld>(s.y1()) - s.y0();
+	const ld len = std::sqrt(dx * dx + dy * dy);
+	return {dx / len, dy / len};
+}
+
 /** The line of segment site s, on the side of the estimate (cx, cy). */
 inline TConstraint lineConstraint(const TSite& s, ld cx, ld cy)
 {
@@ -83,11 +92,9 @@ inline TConstraint lineConstraint(const TSite& s, ld cx, ld cy)
 	c.kind = TConstraint::Line;
 	c.px = s.x0();
 	c.py = s.y0();
-	const ld dx = static_cast<ld>(s.x1()) - s.x0();
-	const ld dy = static_cast<ld>(s.y1()) - s.y0();
-	const ld len = std::sqrt(dx * dx + dy * dy);
-	c.nx = -dy / len;
-	c.ny = dx / len;
+	const auto u = direction(s);
+	c.nx = -u[1];
+	c.ny = u[0];
 	c.side = (cx - c.px) * c.nx + (cy - c.py) * c.ny >= 0 ? 1 : -1;
 	c.magnitude = std::abs(c.px) + std::abs(c.py);
 	return c;
@@ -112,11 +119,9 @@ inline TConstraint normalConstraint(const TSite& p, const TSite& s)
 	c.kind = TConstraint::Normal;
 	c.px = p.x();
 	c.py = p.y();
-	const ld dx = static_cast<ld>(s.x1()) - s.x0();
-	const ld dy = static_cast<ld>(s.y1()) - s.y0();
-	const ld len = std::sqrt(dx * dx + dy * dy);
-	c.nx = dx / len;  // the line's direction: (C - p) is orthogonal to it
-	c.ny = dy / len;
+	const auto u = direction(s);  // (C - p) is orthogonal to it
+	c.nx = u[0];
+	c.ny = u[1];
 	c.magnitude = std::abs(c.px) + std::abs(c.py);
 	return c;
 }
