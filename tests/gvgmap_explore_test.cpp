@@ -227,10 +227,12 @@ TEST(gvgmap_explore, realBuildingMaps)
 		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
 	}
 
-	// Clutter: no collision, most of the floor covered, and a run complete.
-	// The others end with exits among tables and chairs, the odometry
-	// metres off by then (see README). These runs swing with any change at
-	// the rounding level (2 or 3 of the 5 complete): floors, not values.
+	// Clutter: no collision, nearly all of the floor covered, and runs
+	// complete. The others end with exits among tables and chairs, the
+	// odometry metres off by then (see README). These runs swing with any
+	// change at the rounding level: floors, not values. A robot pinned
+	// between chair legs escapes by gradient ascent (seeds 6 and 8 of 10
+	// were trapped early without it, coverage 0.41 and 0.44).
 	int furnitureComplete = 0;
 	double furnitureCoverage = 0;
 	for (const std::string seed : {"1", "2", "3", "4", "5"})
@@ -239,13 +241,13 @@ TEST(gvgmap_explore, realBuildingMaps)
 		    maps + "lab_intel_furnitures.png",
 		    {"--resolution", "0.05", "--max-time", "5000", "--seed", seed}, -1);
 		EXPECT_EQ(fu["collisions"].get<int>(), 0) << "seed " << seed;
-		// measured: 0.963, 0.819, 0.972, 0.998, 0.943
-		EXPECT_GT(fu["coverage"].get<double>(), 0.75) << "seed " << seed;
+		// measured: 0.999, 0.957, 0.980, 0.998, 1.000
+		EXPECT_GT(fu["coverage"].get<double>(), 0.9) << "seed " << seed;
 		furnitureCoverage += fu["coverage"].get<double>() / 5;
 		furnitureComplete += fu["complete"].get<bool>() ? 1 : 0;
 	}
-	EXPECT_GT(furnitureCoverage, 0.88);  // measured: 0.94
-	EXPECT_GE(furnitureComplete, 1);     // measured: seeds 2 and 4
+	EXPECT_GT(furnitureCoverage, 0.95);  // measured: 0.987
+	EXPECT_GE(furnitureComplete, 2);     // measured: seeds 1, 4 and 5
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

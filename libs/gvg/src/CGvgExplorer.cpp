@@ -144,6 +144,7 @@ constexpr size_t kAccessMemory = 3000;
 constexpr double kCreepSpeed = 0.1;  // [m/s] safe speed below: nearly blocked
 constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
 constexpr double kStuckTime = 60;       // [s]
+constexpr int kPlanAttempts = 3;        // watchdogs in a row with no plan: stop
 // A robot that reaches no node and sees no new wall (kNoveltyCells cells
 // of [open_spaces] cell_size, 0.1 m by default) for kWanderTime is going
 // round what it has seen: stuck too.
@@ -197,8 +198,17 @@ constexpr size_t kNotFound = static_cast<size_t>(-1);
 // per cell of this size [m].
 constexpr double kObstacleMemory = 2.0;
 constexpr double kObstacleCell = 0.03;
-constexpr double kNearReturn = 1.5;  // [m] from the sensor: kept
-constexpr double kPathLost = 1.0;    // [m] from a known edge's path: left it
+constexpr double kNearReturn = 1.5;         // [m] from the sensor: kept
+constexpr double kSeenThroughMargin = 0.1;  // [m] see forgetSeenThrough()
+// Escape of a pinned robot (see step()).
+constexpr int kEscapeHeadings = 36;
+constexpr double kEscapeDistance = 0.2;  // [m] straight move
+constexpr double kEscapeGain = 0.02;     // [m] clearance to gain at least
+constexpr double kEscapeSpeed = 0.1;     // [m/s]
+constexpr double kEscapeTime = 8;        // [s] turn and move, at most
+constexpr double kEscapeWindow = 5;      // [s] after one: no other
+const double kEscapeAligned = mrpt::DEG2RAD(6.0);
+constexpr double kPathLost = 1.0;  // [m] from a known edge's path: left it
 constexpr double kPlannedArrival = 0.8;  // [m] see arriveAtPlannedNode()
 // [m] a robot given up by the watchdog this near the node it left plans
 // again from that node (its odometry wanders ~1 m among chairs).
@@ -1177,9 +1187,36 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 		arriveFromMap(static_cast<uint32_t>(m_prevNode), pose);
 		return;
 	}
-	if (!startFrontierTravel(pose) && !startExitRetry(pose) &&
-	    !startExitReturn(pose))
+	if (startFrontierTravel(pose) || startExitRetry(pose) ||
+	    startExitReturn(pose))
+	{
+		m_planFailures = 0;
+		return;
+	}
+	// No path from here over the seen space: the robot may stand where the
+	// grid, with the table legs added, leaves it no way out. Access the GVG
+	// again (gradient ascent moves it clear) and plan at the next watchdog;
+	// stop after kPlanAttempts of these in a row.
+	if (++m_planFailures >= kPlanAttempts)
+	{
 		stop();
+		return;
+	}
+	if (logger)
+		logger("nothing planned from here: accessing the GVG again");
+	accessAgain(pose.phi);
+}
+
+void CGvgExplorer::accessAgain(double heading)
+{
+	m_mode = "access";
+	m_heading = heading;
+	m_headingSet = true;
+	m_turning = false;
+	m_accessMemory.clear();
+	m_accessTurned = 0;
+	m_accessLastPhi.reset();
+	m_lastTarget.reset();
 }
 
 bool CGvgExplorer::frontierBeyond(uint32_t node, int exit) const
@@ -1516,18 +1553,12 @@ void CGvgExplorer::endFrontierTravel(const TPose2D& pose)
 	m_frontier.reset();
 	// Access the GVG here, heading on towards the unseen space (along the
 	// corridor of an exit tried again).
-	m_mode = "access";
-	m_heading =
-	    m_retry ? m_retryBearing : std::atan2(f.y - pose.y, f.x - pose.x);
+	accessAgain(
+	    m_retry ? m_retryBearing : std::atan2(f.y - pose.y, f.x - pose.x));
 	// Along a corridor tried again, face it first: the laser sees only
 	// ahead, and the GVG branch chosen is the one in view.
 	m_turning = m_retry;
 	m_retry = false;
-	m_headingSet = true;
-	m_accessMemory.clear();
-	m_accessTurned = 0;
-	m_accessLastPhi.reset();
-	m_lastTarget.reset();
 }
 
 void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
@@ -1538,8 +1569,15 @@ void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
 		// The safety layer stopped the robot: an obstacle the grid does not
 		// hold (a table leg between rays). Into the plan with it, and again.
 		m_turning = false;
+		// They are kept in the odometry frame, the grid in the corrected
+		// one.
+		const mrpt::poses::CPose2D correction(m_correction);
 		for (const auto& [cell, p] : m_nearObstacles)
-			m_openSpaces.addWall(p.x, p.y);
+		{
+			TPoint2D q;
+			correction.composePoint(p.x, p.y, q.x, q.y);
+			m_openSpaces.addWall(q.x, q.y);
+		}
 		const TPoint2D f = m_frontier->frontier;
 		auto again =
 		    ++m_frontierReplans <= kFrontierReplans
@@ -1682,6 +1720,103 @@ double safeSpeed(
 	return 1.0;
 }
 
+std::optional<double> escapeHeading(
+    const std::vector<TPoint2D>& obstacles, double robotRadius, double step)
+{
+	auto clearance = [&](const TPoint2D& c)
+	{
+		double m = std::numeric_limits<double>::infinity();
+		for (const auto& p : obstacles)
+			m = std::min(m, (p - c).norm());
+		return m;
+	};
+	std::optional<double> best;
+	double bestClearance = clearance({0, 0}) + kEscapeGain;
+	std::vector<TPoint2D> turned(obstacles.size());
+	for (int k = 0; k < kEscapeHeadings; k++)
+	{
+		const double a = wrapToPi(2 * M_PI * k / kEscapeHeadings);
+		const double c = std::cos(a), s = std::sin(a);
+		for (size_t i = 0; i < obstacles.size(); i++)
+			turned[i] = {
+			    c * obstacles[i].x + s * obstacles[i].y,
+			    -s * obstacles[i].x + c * obstacles[i].y};
+		if (safeSpeed(turned, kEscapeSpeed, 0, robotRadius) < step)
+			continue;  // not `step` free for the footprint
+		const double end = clearance({step * c, step * s});
+		if (end > bestClearance)
+		{
+			bestClearance = end;
+			best = a;
+		}
+	}
+	return best;
+}
+
+bool CGvgExplorer::escapeStep(
+    const TPose2D& odometry, const std::vector<TPoint2D>& near, double& v,
+    double& w)
+{
+	if (!m_escapeHeading)
+		return false;
+	const double moved =
+	    std::hypot(odometry.x - m_escapeFrom.x, odometry.y - m_escapeFrom.y);
+	const double err = wrapToPi(*m_escapeHeading - odometry.phi);
+	w = std::clamp(1.5 * err, -m_opts.max_w, m_opts.max_w);
+	v = 0;
+	if (std::abs(err) > kEscapeAligned)
+		return true;  // turning to it in place
+	const double safe = safeSpeed(near, kEscapeSpeed, w, m_opts.robot_radius);
+	if (moved < kEscapeDistance && safe >= 0.02 &&
+	    m_time - m_escapeStart < kEscapeTime)
+	{
+		v = std::min(kEscapeSpeed, safe);
+		return true;
+	}
+	m_escapeHeading.reset();
+	m_escapeEnd = m_time;
+	v = w = 0;
+	return false;
+}
+
+void CGvgExplorer::forgetSeenThrough(
+    const mrpt::obs::CObservation2DRangeScan& scan,
+    const mrpt::poses::CPose2D& robot)
+{
+	// A remembered return in the field of view that the beams around its
+	// bearing now see beyond is gone, as a costmap clears along its rays:
+	// the odometry drifted since (turns on the spot smear the memory, and
+	// a robot turning to and fro among chairs ends up walled in by ghosts),
+	// or it was noise.
+	const size_t N = scan.getScanSize();
+	if (N < 2)
+		return;
+	const double sx = scan.sensorPose.x(), sy = scan.sensorPose.y();
+	const double half = scan.aperture / 2, beam = scan.aperture / (N - 1);
+	auto seesBeyond = [&](long i, double range)
+	{
+		return i >= 0 && i < static_cast<long>(N) &&
+		       scan.getScanRangeValidity(i) &&
+		       scan.getScanRange(i) > range + kSeenThroughMargin;
+	};
+	for (auto it = m_nearObstacles.begin(); it != m_nearObstacles.end();)
+	{
+		TPoint2D r;
+		robot.inverseComposePoint(it->second.x, it->second.y, r.x, r.y);
+		const double range = std::hypot(r.x - sx, r.y - sy);
+		double a =
+		    wrapToPi(std::atan2(r.y - sy, r.x - sx) - scan.sensorPose.yaw());
+		if (!scan.rightToLeft)
+			a = -a;
+		const long i = std::lround((a + half) / beam);
+		if (std::abs(a) <= half && seesBeyond(i - 1, range) &&
+		    seesBeyond(i, range) && seesBeyond(i + 1, range))
+			it = m_nearObstacles.erase(it);
+		else
+			++it;
+	}
+}
+
 void CGvgExplorer::rememberObstacles(
     const mrpt::obs::CObservation2DRangeScan& scan, const TPose2D& odometry)
 {
@@ -1690,6 +1825,7 @@ void CGvgExplorer::rememberObstacles(
 	// robot, and a robot creeping or turning on the spot has long left the
 	// scans that saw what is now beside it.
 	const mrpt::poses::CPose2D robot(odometry);
+	forgetSeenThrough(scan, robot);
 	for (const auto& q : laser::filterScan(scan, m_opts.filter).points)
 	{
 		if (std::hypot(q.x - scan.sensorPose.x(), q.y - scan.sensorPose.y()) >
@@ -1715,23 +1851,32 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 	control(in, v, w);
 	if (!in.scan)
 		return;
-	rememberObstacles(*in.scan, in.odometry);
+	// The near returns are remembered in the odometry frame with its heading
+	// corrected by the walls: a turn on the spot errs by 3 % of its angle,
+	// and in the raw frame a few turns among chairs wall the robot in with
+	// ghosts of what it saw before.
+	const TPose2D odometry = m_odometry;
+	rememberObstacles(*in.scan, odometry);
 	// Time since the last step, turns in place included (they must not
 	// count as blocked time).
 	const double dt = m_lastStepTime ? in.time - *m_lastStepTime : 0;
 	m_lastStepTime = in.time;
-	// A safety layer under every decision: never drive into what is near.
-	if (v <= 0)
+	if (m_done || (v <= 0 && !m_escapeHeading))
 		return;
-	const mrpt::poses::CPose2D robot(in.odometry);
+	// A safety layer under every decision: never drive into what is near.
+	const mrpt::poses::CPose2D robot(odometry);
 	std::vector<TPoint2D> near;
 	near.reserve(m_nearObstacles.size());
+	double clearance = std::numeric_limits<double>::infinity();
 	for (const auto& [cell, p] : m_nearObstacles)
 	{
 		TPoint2D q;
 		robot.inverseComposePoint(p.x, p.y, q.x, q.y);
 		near.push_back(q);
+		clearance = std::min(clearance, q.norm());
 	}
+	if (escapeStep(odometry, near, v, w) || v <= 0)
+		return;
 	const double safe = safeSpeed(near, v, w, m_opts.robot_radius);
 	if (safe >= kCreepSpeed || v < 0.02)
 	{
@@ -1748,20 +1893,36 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 	v = creeping ? safe : 0;
 	if (m_blockedTime <= (creeping ? 3.0 : 1.0))
 		return;
+	m_blockedTime = 0;
 	if (m_mode != "frontier" && m_centreUntil < in.time - kCentreTime)
 	{
 		// First steer onto the GVG's nearest point for kCentreTime; blocked
-		// again within kCentreTime of that, turn round.
+		// again within kCentreTime of that, escape or turn round.
 		m_centreUntil = in.time + kCentreTime;
-		m_blockedTime = 0;
+		return;
 	}
-	else
-	{
-		m_heading = wrapToPi(m_path.back().phi + M_PI);
-		m_headingSet = true;
-		m_turning = true;
-		m_blockedTime = 0;
-	}
+	// Pinned beside obstacles (a table leg at each shoulder): turning round
+	// or planning again leaves it there. First the access step's gradient
+	// ascent: a short straight move where the clearance grows.
+	if (clearance < m_opts.safety_distance &&
+	    m_time - m_escapeEnd > kEscapeWindow)
+		if (const auto h =
+		        escapeHeading(near, m_opts.robot_radius, kEscapeDistance))
+		{
+			m_escapeHeading = wrapToPi(*h + odometry.phi);
+			m_escapeFrom = {odometry.x, odometry.y};
+			m_escapeStart = m_time;
+			v = w = 0;
+			if (logger)
+				logger(
+				    "pinned at " + std::to_string(clearance) +
+				    " m: escaping towards " +
+				    std::to_string(int(mrpt::RAD2DEG(*h))) + " deg");
+			return;
+		}
+	m_heading = wrapToPi(m_path.back().phi + M_PI);
+	m_headingSet = true;
+	m_turning = true;
 }
 
 void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)

@@ -76,3 +76,63 @@ TEST(CGvgExplorer, targetFollowsTheRequestedBranchAtAFork)
 	EXPECT_EQ(v, 0.0);
 	EXPECT_GT(w, 0.0);
 }
+
+namespace
+{
+/** Points every 2 cm along a segment (robot frame). */
+void addWall(
+    std::vector<TPoint2D>& pts, const TPoint2D& a, const TPoint2D& b)
+{
+	const double len = (b - a).norm();
+	for (double t = 0; t <= len; t += 0.02)
+		pts.push_back(a + (b - a) * (t / len));
+}
+}  // namespace
+
+TEST(CGvgExplorer, safeSpeedStopsBeforeWhatTheArcApproaches)
+{
+	// A wall 1 m ahead across the way, and one 0.3 m to the left along it.
+	std::vector<TPoint2D> pts;
+	addWall(pts, {1.0, -1.0}, {1.0, 1.0});
+	const double r = 0.25;
+	// Straight on: the footprint (r + 3 cm) reaches the wall after 0.72 m,
+	// minus 5 cm, 2 cm steps.
+	EXPECT_NEAR(safeSpeed(pts, 0.5, 0, r), 0.67, 0.021);
+	// Along a wall beside it that it does not approach: free.
+	std::vector<TPoint2D> side;
+	addWall(side, {-1.0, 0.3}, {3.0, 0.3});
+	EXPECT_DOUBLE_EQ(safeSpeed(side, 0.5, 0, r), 1.0);
+	// Turning left into that wall: stopped early.
+	EXPECT_LT(safeSpeed(side, 0.5, 1.0, r), 0.2);
+}
+
+TEST(CGvgExplorer, escapeHeadingIsTheGradientAscentOfAPinnedRobot)
+{
+	const double r = 0.25, step = 0.2;
+	// Nothing near: no escape.
+	EXPECT_FALSE(escapeHeading({}, r, step));
+	// Between two chair legs ahead-left and ahead-right (0.3 m) and a wall
+	// 0.55 m to the right (the furniture map's trap): away from the legs,
+	// towards the free space behind and to the right.
+	std::vector<TPoint2D> pts = {{0.2, 0.22}, {0.2, -0.22}};
+	addWall(pts, {-2.0, -0.55}, {2.0, -0.55});
+	const auto h = escapeHeading(pts, r, step);
+	ASSERT_TRUE(h);
+	EXPECT_GT(std::abs(*h), mrpt::DEG2RAD(100.0)) << *h;  // not forwards
+	// The move is free for the footprint and gains clearance.
+	auto clearance = [&](const TPoint2D& c)
+	{
+		double m = 1e9;
+		for (const auto& p : pts) m = std::min(m, (p - c).norm());
+		return m;
+	};
+	const TPoint2D to(step * std::cos(*h), step * std::sin(*h));
+	EXPECT_GT(clearance(to), clearance({0, 0}) + 0.02);
+	// Walled in on every side at 0.3 m: nowhere to go.
+	std::vector<TPoint2D> box;
+	addWall(box, {-0.3, -0.3}, {0.3, -0.3});
+	addWall(box, {0.3, -0.3}, {0.3, 0.3});
+	addWall(box, {0.3, 0.3}, {-0.3, 0.3});
+	addWall(box, {-0.3, 0.3}, {-0.3, -0.3});
+	EXPECT_FALSE(escapeHeading(box, r, step));
+}

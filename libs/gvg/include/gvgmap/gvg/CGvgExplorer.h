@@ -30,6 +30,7 @@
 #include <gvgmap/laser/scanFilter.h>
 #include <gvgmap/laser/segmentation.h>
 #include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/poses/CPose2D.h>
 
 #include <functional>
 #include <limits>
@@ -130,6 +131,14 @@ std::optional<mrpt::math::TPoint2D> gvgTarget(
 double safeSpeed(
     const std::vector<mrpt::math::TPoint2D>& obstacles, double v, double w,
     double robotRadius);
+
+/** Gradient ascent on the clearance for a pinned robot: the straight
+ * heading (robot frame) along which `step` metres are free for the footprint
+ * and end farthest from the obstacle points (robot frame), if that is
+ * farther than now; nullopt else. */
+std::optional<double> escapeHeading(
+    const std::vector<mrpt::math::TPoint2D>& obstacles, double robotRadius,
+    double step);
 
 class CGvgExplorer
 {
@@ -254,8 +263,28 @@ private:
 	double m_blockedTime = 0;  //!< [s] forward motion refused by safeSpeed
 	/** [s] until then, blocked: steer onto the nearest GVG point first */
 	double m_centreUntil = -std::numeric_limits<double>::infinity();
+	/** Pinned (blocked with an obstacle inside the footprint margin): the
+	 * robot first turns to, then drives along, this heading (odometry
+	 * frame), where the clearance grows, until kEscapeDistance from
+	 * m_escapeFrom. */
+	std::optional<double> m_escapeHeading;
+	mrpt::math::TPoint2D m_escapeFrom;
+	double m_escapeStart = 0;  //!< [s]
+	/** [s] end of the last escape: blocked again soon after, the robot
+	 * reacts as before (back onto the GVG, turn round, plan again) */
+	double m_escapeEnd = -std::numeric_limits<double>::infinity();
+	/** Overrides (v, w) while escaping; false when there is no escape. */
+	bool escapeStep(
+	    const mrpt::math::TPose2D& odometry,
+	    const std::vector<mrpt::math::TPoint2D>& near, double& v, double& w);
 	/** Near returns (odometry frame) by cell, for safeSpeed */
 	std::map<std::pair<long, long>, mrpt::math::TPoint2D> m_nearObstacles;
+	void forgetSeenThrough(
+	    const mrpt::obs::CObservation2DRangeScan& scan,
+	    const mrpt::poses::CPose2D& robot);
+	int m_planFailures = 0;  //!< watchdogs in a row that planned nothing
+	/** Mode "access" from here, heading on along `heading` (odometry). */
+	void accessAgain(double heading);
 	void rememberObstacles(
 	    const mrpt::obs::CObservation2DRangeScan& scan,
 	    const mrpt::math::TPose2D& odometry);
