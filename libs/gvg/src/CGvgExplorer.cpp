@@ -181,11 +181,19 @@ constexpr double kOpenSpaceDistance = 1.5;  // [m] nearest obstacle farther
 // before it is recorded (see control()).
 constexpr double kLookClearance = 1.5;  // [m]
 constexpr double kLookedThrough = 1.0;  // [m] no dead end this near a pass
-// [rad] a 180 deg laser has seen all round after half a turn and a bit
+// [rad] a 180 deg laser has seen all round after half a turn and a bit; a
+// room's axis ends (axisJunction()) it sees only facing them: a full turn
 const double kLookTurn = M_PI + mrpt::DEG2RAD(20.0);
+const double kLookTurnAxis = 2 * M_PI;
 constexpr int kLookViews = 5;  // views of a dead end beyond: the GVG goes on
 // [m] beyond leave_distance: a dead end nearer is a corner of this one
 constexpr double kLookBeyond = 0.5;
+// A room's axis (see axisJunction()): its ends seen in this many views of
+// the look round, at least this far [m] from the end looked round at and
+// from the junction, the way in at least this far off the axis [rad].
+constexpr double kAxisEndMin = 0.4;
+constexpr int kAxisViews = 3;
+const double kAxisAcross = mrpt::DEG2RAD(50.0);
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
 const double kWallCoarse = mrpt::DEG2RAD(1.0);   // and its step
 // A junction driven through this far from all its exits has one more.
@@ -482,6 +490,7 @@ uint32_t CGvgExplorer::addOrMatchNode(
 	{
 		TExit e;
 		e.bearing = b;
+		e.explored = std::count(c.seenExits.begin(), c.seenExits.end(), b);
 		n.exits.push_back(e);
 	}
 	n.type = nodeType(n, c.deadEnd, pose.phi, m_opts.open_space_clearance);
@@ -1077,9 +1086,14 @@ void CGvgExplorer::lookStep(
 		for (const auto& m : L.deadEnds)
 		{
 			const TPoint2D pw = toWorld(m.position);
-			if (lookedThrough(pw) ||
-			    (pw - c.position).norm() <
-			        m_opts.leave_distance + kLookBeyond ||
+			const double d = (pw - c.position).norm();
+			// Nearer ends: a room's axis, perhaps (axisJunction()).
+			if (!lookedThrough(pw) && d >= kAxisEndMin &&
+			    d < m_opts.leave_distance + kLookBeyond &&
+			    enclosedDeadEnd(
+			        pw, m.clearance, m.exitBearings.front() + pose.phi))
+				addView(m_lookAxisEnds, pw, m_opts.track_distance);
+			if (lookedThrough(pw) || d < m_opts.leave_distance + kLookBeyond ||
 			    std::abs(wrapToPi(bearing(c.position, pw) - back)) <
 			        kSameExitAngle ||
 			    !enclosedDeadEnd(
@@ -1088,7 +1102,14 @@ void CGvgExplorer::lookStep(
 			addView(m_lookDeadEnds, pw, m_opts.track_distance);
 		}
 	}
-	if (m_lookTurned < kLookTurn)
+	// One end of a room's axis seen and not yet the other: on round, the
+	// other lies on the side not faced yet.
+	bool axisEnd = false;
+	for (const auto& [q, n] : m_lookAxisEnds)
+		axisEnd |= n >= kAxisViews && m_prevNode >= 0;
+	const double turn =
+	    axisEnd && !axisJunction(c, pose) ? kLookTurnAxis : kLookTurn;
+	if (m_lookTurned < turn)
 	{
 		w = m_opts.max_w;
 		return;
@@ -1123,10 +1144,67 @@ void CGvgExplorer::lookStep(
 		m_turning = true;
 		return;
 	}
-	// None, or two or more (a room's ends): this one is an end too.
-	node.exits = exitsOf(node, pose);
+	// None, or two or more (a room's ends): this one is an end too, unless
+	// the way in meets the axis of the room between two ends.
+	if (const auto j = axisJunction(node, pose))
+	{
+		node = *j;
+		if (logger)
+			logger(
+			    "the way in meets a room's axis at (" +
+			    std::to_string(node.position.x) + ", " +
+			    std::to_string(node.position.y) + "): a junction");
+	}
+	else
+		node.exits = exitsOf(node, pose);
+	m_lookAxisEnds.clear();
 	m_mode = "follow";
 	arrive(node, pose);
+}
+
+std::optional<CGvgExplorer::TCandidate> CGvgExplorer::axisJunction(
+    const TCandidate& end, const TPose2D& pose) const
+{
+	// A room entered from its long side: its GVG comes in from the door to
+	// the room's axis and goes along the axis both ways, to an end each.
+	// Seen from the door, the far wall makes this look like an end; the
+	// 180 deg laser sees the axis's ends only from inside, turning round.
+	// The junction is where the way in meets the axis: the end's position
+	// projected on the line through the two ends, between them, the way in
+	// across it. Its two branches along the axis were seen whole in the
+	// look, to their ends: explored. Not at the start: no way in.
+	if (m_prevNode < 0)
+		return std::nullopt;
+	const double back = arrivalBearing(end.position, pose);
+	std::optional<TCandidate> best;
+	double bestLength = 0;
+	for (size_t a = 0; a < m_lookAxisEnds.size(); a++)
+		for (size_t b = a + 1; b < m_lookAxisEnds.size(); b++)
+		{
+			const auto& [A, na] = m_lookAxisEnds[a];
+			const auto& [B, nb] = m_lookAxisEnds[b];
+			const double length = (B - A).norm();
+			if (na < kAxisViews || nb < kAxisViews || length <= bestLength)
+				continue;
+			const TPoint2D u = (B - A) * (1.0 / length);
+			const TPoint2D e = end.position - A;
+			const double along = e.x * u.x + e.y * u.y;
+			const double across = std::abs(e.x * u.y - e.y * u.x);
+			const double axis = std::atan2(u.y, u.x);
+			if (along < kAxisEndMin || along > length - kAxisEndMin ||
+			    across > m_opts.leave_distance + kLookBeyond ||
+			    std::abs(std::sin(back - axis)) < std::sin(kAxisAcross))
+				continue;
+			TCandidate j = end;
+			j.position = A + u * along;
+			j.deadEnd = false;
+			j.seenExits = {bearing(j.position, A), bearing(j.position, B)};
+			j.exits = j.seenExits;
+			j.exits.push_back(arrivalBearing(j.position, pose));
+			bestLength = length;
+			best = j;
+		}
+	return best;
 }
 
 void CGvgExplorer::checkProgress(const TPose2D& pose)
@@ -1507,6 +1585,7 @@ void CGvgExplorer::endLook()
 {
 	m_look.reset();
 	m_lookDeadEnds.clear();
+	m_lookAxisEnds.clear();
 	m_passedThrough = false;
 }
 
@@ -2186,6 +2265,7 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		{
 			m_look = *m_candidate;
 			m_lookDeadEnds.clear();
+			m_lookAxisEnds.clear();
 			m_lookTurned = 0;
 			m_lookLastPhi.reset();
 			m_candidate.reset();

@@ -167,6 +167,9 @@ private:
 	{
 		mrpt::math::TPoint2D position;  //!< odometry frame
 		std::vector<double> exits;      //!< bearings, odometry frame
+		/** Of them, branches seen whole to their end: explored when the
+		 * node is created */
+		std::vector<double> seenExits;
 		double clearance = 0;
 		bool deadEnd = false;
 		int seen = 0;  //!< scans that saw it (arrival needs min_observations)
@@ -251,6 +254,12 @@ private:
 	std::optional<double> m_lookLastPhi;
 	/** Dead ends seen beyond it during the turn: position, views. */
 	std::vector<std::pair<mrpt::math::TPoint2D, int>> m_lookDeadEnds;
+	/** Dead ends seen nearer during the turn (a room's axis), views. */
+	std::vector<std::pair<mrpt::math::TPoint2D, int>> m_lookAxisEnds;
+	/** The junction where the way in meets a room's axis, if the look at
+	 * `end` saw the axis's two ends either side (else nullopt). */
+	std::optional<TCandidate> axisJunction(
+	    const TCandidate& end, const mrpt::math::TPose2D& pose) const;
 	/** Where a look found the GVG going on (odometry frame): no dead end
 	 * there any more. */
 	std::vector<mrpt::math::TPoint2D> m_lookedThrough;
