@@ -1858,6 +1858,32 @@ bool CGvgExplorer::escapeStep(
 	return false;
 }
 
+bool scanSeesBeyond(
+    const mrpt::obs::CObservation2DRangeScan& scan,
+    const mrpt::poses::CPose2D& robot, const TPoint2D& p, double margin)
+{
+	const size_t N = scan.getScanSize();
+	if (N < 2)
+		return false;
+	TPoint2D r;
+	robot.inverseComposePoint(p.x, p.y, r.x, r.y);
+	const double sx = scan.sensorPose.x(), sy = scan.sensorPose.y();
+	const double range = std::hypot(r.x - sx, r.y - sy);
+	double a = wrapToPi(std::atan2(r.y - sy, r.x - sx) - scan.sensorPose.yaw());
+	if (!scan.rightToLeft)
+		a = -a;
+	const double half = scan.aperture / 2;
+	if (std::abs(a) > half)
+		return false;
+	const long i = std::lround((a + half) / (scan.aperture / (N - 1)));
+	for (long j = i - 1; j <= i + 1; j++)
+		if (j < 0 || j >= static_cast<long>(N) ||
+		    !scan.getScanRangeValidity(j) ||
+		    scan.getScanRange(j) <= range + margin)
+			return false;
+	return true;
+}
+
 void CGvgExplorer::forgetSeenThrough(
     const mrpt::obs::CObservation2DRangeScan& scan,
     const mrpt::poses::CPose2D& robot)
@@ -1867,33 +1893,11 @@ void CGvgExplorer::forgetSeenThrough(
 	// the odometry drifted since (turns on the spot smear the memory, and
 	// a robot turning to and fro among chairs ends up walled in by ghosts),
 	// or it was noise.
-	const size_t N = scan.getScanSize();
-	if (N < 2)
-		return;
-	const double sx = scan.sensorPose.x(), sy = scan.sensorPose.y();
-	const double half = scan.aperture / 2, beam = scan.aperture / (N - 1);
-	auto seesBeyond = [&](long i, double range)
-	{
-		return i >= 0 && i < static_cast<long>(N) &&
-		       scan.getScanRangeValidity(i) &&
-		       scan.getScanRange(i) > range + kSeenThroughMargin;
-	};
 	for (auto it = m_nearObstacles.begin(); it != m_nearObstacles.end();)
-	{
-		TPoint2D r;
-		robot.inverseComposePoint(it->second.x, it->second.y, r.x, r.y);
-		const double range = std::hypot(r.x - sx, r.y - sy);
-		double a =
-		    wrapToPi(std::atan2(r.y - sy, r.x - sx) - scan.sensorPose.yaw());
-		if (!scan.rightToLeft)
-			a = -a;
-		const long i = std::lround((a + half) / beam);
-		if (std::abs(a) <= half && seesBeyond(i - 1, range) &&
-		    seesBeyond(i, range) && seesBeyond(i + 1, range))
+		if (scanSeesBeyond(scan, robot, it->second, kSeenThroughMargin))
 			it = m_nearObstacles.erase(it);
 		else
 			++it;
-	}
 }
 
 void CGvgExplorer::rememberObstacles(

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <gvgmap/gvg/CGvgExplorer.h>
+#include <mrpt/poses/CPose3D.h>
 
 #include <cmath>
 
@@ -80,8 +81,7 @@ TEST(CGvgExplorer, targetFollowsTheRequestedBranchAtAFork)
 namespace
 {
 /** Points every 2 cm along a segment (robot frame). */
-void addWall(
-    std::vector<TPoint2D>& pts, const TPoint2D& a, const TPoint2D& b)
+void addWall(std::vector<TPoint2D>& pts, const TPoint2D& a, const TPoint2D& b)
 {
 	const double len = (b - a).norm();
 	for (double t = 0; t <= len; t += 0.02)
@@ -123,7 +123,8 @@ TEST(CGvgExplorer, escapeHeadingIsTheGradientAscentOfAPinnedRobot)
 	auto clearance = [&](const TPoint2D& c)
 	{
 		double m = 1e9;
-		for (const auto& p : pts) m = std::min(m, (p - c).norm());
+		for (const auto& p : pts)
+			m = std::min(m, (p - c).norm());
 		return m;
 	};
 	const TPoint2D to(step * std::cos(*h), step * std::sin(*h));
@@ -135,4 +136,47 @@ TEST(CGvgExplorer, escapeHeadingIsTheGradientAscentOfAPinnedRobot)
 	addWall(box, {0.3, 0.3}, {-0.3, 0.3});
 	addWall(box, {-0.3, 0.3}, {-0.3, -0.3});
 	EXPECT_FALSE(escapeHeading(box, r, step));
+}
+
+TEST(CGvgExplorer, scanSeesBeyondOnlyThroughItsBeams)
+{
+	for (const bool rightToLeft : {true, false})
+	{
+		// 181 beams over 180 deg, the sensor 0.2 m ahead of the robot; 2 m
+		// returns to the right, 0.5 m to the left.
+		mrpt::obs::CObservation2DRangeScan scan;
+		scan.aperture = M_PI;
+		scan.rightToLeft = rightToLeft;
+		scan.sensorPose = mrpt::poses::CPose3D(0.2, 0, 0, 0, 0, 0);
+		scan.resizeScan(181);
+		for (size_t i = 0; i < 181; i++)
+		{
+			const bool left = rightToLeft ? i > 90 : i < 90;
+			scan.setScanRange(i, left ? 0.5f : 2.0f);
+			scan.setScanRangeValidity(i, true);
+		}
+		const mrpt::poses::CPose2D robot(1.0, 2.0, M_PI / 2);  // facing +y
+		auto at = [&](double bearingDeg, double range)
+		{
+			// A point `range` from the sensor at `bearingDeg` (robot frame).
+			const double b = mrpt::DEG2RAD(bearingDeg);
+			double x, y;
+			robot.composePoint(
+			    0.2 + range * std::cos(b), range * std::sin(b), x, y);
+			return TPoint2D(x, y);
+		};
+		const std::string o = rightToLeft ? "right to left" : "left to right";
+		EXPECT_TRUE(scanSeesBeyond(scan, robot, at(-45, 1.0), 0.1)) << o;
+		// Nearer than the return plus the margin, or beyond it.
+		EXPECT_FALSE(scanSeesBeyond(scan, robot, at(-45, 1.95), 0.1)) << o;
+		EXPECT_FALSE(scanSeesBeyond(scan, robot, at(-45, 2.5), 0.1)) << o;
+		// To the left the beams stop at 0.5 m.
+		EXPECT_FALSE(scanSeesBeyond(scan, robot, at(45, 1.0), 0.1)) << o;
+		EXPECT_TRUE(scanSeesBeyond(scan, robot, at(45, 0.3), 0.1)) << o;
+		// Behind the sensor: out of view.
+		EXPECT_FALSE(scanSeesBeyond(scan, robot, at(180, 0.5), 0.1)) << o;
+		// A beam that returns nothing tells nothing.
+		scan.setScanRangeValidity(rightToLeft ? 45 : 135, false);
+		EXPECT_FALSE(scanSeesBeyond(scan, robot, at(-45, 1.0), 0.1)) << o;
+	}
 }

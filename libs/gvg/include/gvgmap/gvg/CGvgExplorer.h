@@ -140,6 +140,15 @@ std::optional<double> escapeHeading(
     const std::vector<mrpt::math::TPoint2D>& obstacles, double robotRadius,
     double step);
 
+/** Whether `scan`, taken with the robot at `robot`, sees beyond the point
+ * `p` (both in one frame) by more than `margin` [m]: the beam through it
+ * and both its neighbours return farther. False outside the field of view
+ * and where a beam returns nothing. */
+bool scanSeesBeyond(
+    const mrpt::obs::CObservation2DRangeScan& scan,
+    const mrpt::poses::CPose2D& robot, const mrpt::math::TPoint2D& p,
+    double margin);
+
 class CGvgExplorer
 {
 public:
