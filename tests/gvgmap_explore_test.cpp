@@ -188,12 +188,12 @@ TEST(gvgmap_explore, realBuildingMaps)
 		fp += f["eval"]["junctions"]["precision"].get<double>() / 3;
 		fr += f["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
-	EXPECT_GE(fp, 0.8);   // measured: 0.87
+	EXPECT_GE(fp, 0.85);  // measured: 0.93
 	EXPECT_GE(fr, 0.75);  // measured: 0.79
 
 	// Intel: the mean of three seeds (single runs swing with the start).
 	double p = 0, r = 0;
-	int complete = 0;
+	int complete = 0, roomJunctions = 0;
 	for (const std::string seed : {"1", "2", "3"})
 	{
 		std::string out;
@@ -201,19 +201,23 @@ TEST(gvgmap_explore, realBuildingMaps)
 		    maps + "lab_intel.png",
 		    {"--resolution", "0.05", "--max-time", "2400", "--seed", seed}, -1,
 		    &out);
-		// The west room is entered from its long side: its true junction
-		// (4.97, 24.83), where the way in meets the room's axis, is a node
-		// (it was a dead end 1 m short of it on every seed before the look
+		// Three rooms entered from their long side: their true junctions,
+		// where the way in meets the room's axis, are nodes (each was a dead
+		// end about 1 m short of it on nearly every seed before the look
 		// round looked for the axis's ends).
 		const auto map = nlohmann::json::parse(readText(out + "/map.json"));
-		double nearest = 1e9;
-		for (const auto& node : map["nodes"])
-			if (node["degree"].get<int>() >= 3)
-				nearest = std::min(
-				    nearest, std::hypot(
-				                 node["pose"]["x"].get<double>() - 4.97,
-				                 node["pose"]["y"].get<double>() - 24.83));
-		EXPECT_LT(nearest, 0.5) << "seed " << seed;  // measured: 0.23-0.45
+		for (const auto& [tx, ty] :
+		     {std::pair{4.97, 24.83}, {31.78, 3.60}, {25.12, 3.60}})
+		{
+			double nearest = 1e9;
+			for (const auto& node : map["nodes"])
+				if (node["degree"].get<int>() >= 3)
+					nearest = std::min(
+					    nearest, std::hypot(
+					                 node["pose"]["x"].get<double>() - tx,
+					                 node["pose"]["y"].get<double>() - ty));
+			roomJunctions += nearest < 0.5 ? 1 : 0;
+		}
 		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
 		complete += in["complete"].get<bool>() ? 1 : 0;
 		EXPECT_GT(in["coverage"].get<double>(), 0.95) << "seed " << seed;
@@ -224,8 +228,11 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	EXPECT_GE(p, 0.85);  // measured: 0.91
-	EXPECT_GE(r, 0.58);  // measured: 0.64
+	EXPECT_GE(p, 0.88);  // measured: 0.94
+	EXPECT_GE(r, 0.65);  // measured: 0.70
+	// Of the 9 room junctions, within 0.5 m: measured 8 (0.07-0.48 m; seed
+	// 2 has no junction in the south-east room).
+	EXPECT_GE(roomJunctions, 7);
 	// Seed 7 starts in a room whose corners are spurs: the robot must come
 	// back to its first node and go on (it toured the room for 2400 s,
 	// coverage 0.08, when the node just left was never detected again).

@@ -189,9 +189,11 @@ constexpr int kLookViews = 5;  // views of a dead end beyond: the GVG goes on
 // [m] beyond leave_distance: a dead end nearer is a corner of this one
 constexpr double kLookBeyond = 0.5;
 // A room's axis (see axisJunction()): its ends seen in this many views of
-// the look round, at least this far [m] from the end looked round at and
-// from the junction, the way in at least this far off the axis [rad].
-constexpr double kAxisEndMin = 0.4;
+// the look round, this far [m] from the end looked round at (and at least
+// kAxisEndMin from the junction), the way in at least this far off the axis
+// [rad].
+constexpr double kAxisEndMin = 0.4, kAxisEndMax = 3.0;
+constexpr double kAxisWayIn = 1.5;  // [m] the way in is taken this far out
 constexpr int kAxisViews = 3;
 const double kAxisAcross = mrpt::DEG2RAD(50.0);
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
@@ -1087,9 +1089,8 @@ void CGvgExplorer::lookStep(
 		{
 			const TPoint2D pw = toWorld(m.position);
 			const double d = (pw - c.position).norm();
-			// Nearer ends: a room's axis, perhaps (axisJunction()).
-			if (!lookedThrough(pw) && d >= kAxisEndMin &&
-			    d < m_opts.leave_distance + kLookBeyond &&
+			// The ends of a room's axis, perhaps (axisJunction()).
+			if (!lookedThrough(pw) && d >= kAxisEndMin && d < kAxisEndMax &&
 			    enclosedDeadEnd(
 			        pw, m.clearance, m.exitBearings.front() + pose.phi))
 				addView(m_lookAxisEnds, pw, m_opts.track_distance);
@@ -1134,7 +1135,8 @@ void CGvgExplorer::lookStep(
 		    (seen.empty() ? std::string("a dead end")
 		                  : "dead ends beyond at" + seen));
 	}
-	if (ends.size() == 1)
+	const auto axis = axisJunction(node, pose);
+	if (ends.size() == 1 && !axis)
 	{
 		// No node here: the GVG goes on (round a door leaf) to that end.
 		m_lookedThrough.push_back(node.position);
@@ -1146,9 +1148,9 @@ void CGvgExplorer::lookStep(
 	}
 	// None, or two or more (a room's ends): this one is an end too, unless
 	// the way in meets the axis of the room between two ends.
-	if (const auto j = axisJunction(node, pose))
+	if (axis)
 	{
-		node = *j;
+		node = *axis;
 		if (logger)
 			logger(
 			    "the way in meets a room's axis at (" +
@@ -1169,13 +1171,23 @@ std::optional<CGvgExplorer::TCandidate> CGvgExplorer::axisJunction(
 	// the room's axis and goes along the axis both ways, to an end each.
 	// Seen from the door, the far wall makes this look like an end; the
 	// 180 deg laser sees the axis's ends only from inside, turning round.
-	// The junction is where the way in meets the axis: the end's position
-	// projected on the line through the two ends, between them, the way in
-	// across it. Its two branches along the axis were seen whole in the
-	// look, to their ends: explored. Not at the start: no way in.
+	// The junction is where the way in meets the axis: the way in (where
+	// the path crossed kAxisWayIn around the end) projected on the line
+	// through the two ends, between them, the way in across it. Its two
+	// branches along the axis were seen whole in the look, to their ends:
+	// explored. Not at the start: no way in.
 	if (m_prevNode < 0)
 		return std::nullopt;
 	const double back = arrivalBearing(end.position, pose);
+	// Where the path came in: the robot's approach bends towards the end,
+	// the way in nearer the door is straighter.
+	const size_t kIn =
+	    firstOutside(m_edgePath, 0, end.position, kAxisWayIn, true);
+	const TPoint2D wayIn =
+	    kIn != kNotFound
+	        ? m_edgePath[kIn]
+	        : end.position +
+	              TPoint2D(std::cos(back), std::sin(back)) * kAxisWayIn;
 	std::optional<TCandidate> best;
 	double bestLength = 0;
 	for (size_t a = 0; a < m_lookAxisEnds.size(); a++)
@@ -1187,8 +1199,8 @@ std::optional<CGvgExplorer::TCandidate> CGvgExplorer::axisJunction(
 			if (na < kAxisViews || nb < kAxisViews || length <= bestLength)
 				continue;
 			const TPoint2D u = (B - A) * (1.0 / length);
-			const TPoint2D e = end.position - A;
-			const double along = e.x * u.x + e.y * u.y;
+			const TPoint2D e = end.position - A, w = wayIn - A;
+			const double along = w.x * u.x + w.y * u.y;
 			const double across = std::abs(e.x * u.y - e.y * u.x);
 			const double axis = std::atan2(u.y, u.x);
 			if (along < kAxisEndMin || along > length - kAxisEndMin ||
