@@ -492,7 +492,8 @@ uint32_t CGvgExplorer::addOrMatchNode(
 	{
 		TExit e;
 		e.bearing = b;
-		e.explored = std::count(c.seenExits.begin(), c.seenExits.end(), b);
+		e.explored = std::find(c.seenExits.begin(), c.seenExits.end(), b) !=
+		             c.seenExits.end();
 		n.exits.push_back(e);
 	}
 	n.type = nodeType(n, c.deadEnd, pose.phi, m_opts.open_space_clearance);
@@ -1105,9 +1106,11 @@ void CGvgExplorer::lookStep(
 	}
 	// One end of a room's axis seen and not yet the other: on round, the
 	// other lies on the side not faced yet.
-	bool axisEnd = false;
-	for (const auto& [q, n] : m_lookAxisEnds)
-		axisEnd |= n >= kAxisViews && m_prevNode >= 0;
+	const bool axisEnd =
+	    m_prevNode >= 0 &&
+	    std::any_of(
+	        m_lookAxisEnds.begin(), m_lookAxisEnds.end(),
+	        [](const auto& end) { return end.second >= kAxisViews; });
 	const double turn =
 	    axisEnd && !axisJunction(c, pose) ? kLookTurnAxis : kLookTurn;
 	if (m_lookTurned < turn)
