@@ -249,27 +249,27 @@ TEST(gvgmap_explore, realBuildingMaps)
 		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
 	}
 
-	// Clutter: no collision, nearly all of the floor covered, and runs
-	// complete. The others end with exits among tables and chairs, the
-	// odometry metres off by then (see README). These runs swing with any
-	// change at the rounding level: floors, not values. A robot pinned
-	// between chair legs escapes by gradient ascent (seeds 6 and 8 of 10
-	// were trapped early without it, coverage 0.41 and 0.44).
-	int furnitureComplete = 0;
+	// Clutter: no collision, nearly all of the floor covered, and every run
+	// complete. These runs swing with any change at the rounding level: the
+	// coverage has floors, not values. A robot pinned between chair legs
+	// escapes by gradient ascent (seeds 6 and 8 of 10 were trapped early
+	// without it, coverage 0.41 and 0.44); one in a passage between a wall
+	// and a row of table legs plans its way out over any free cell (seeds 2
+	// and 3 stopped there with 5 exits left without it). They end at
+	// 3800-4980 s: the limit leaves 1000 s.
 	double furnitureCoverage = 0;
 	for (const std::string seed : {"1", "2", "3", "4", "5"})
 	{
 		const auto fu = explore(
 		    maps + "lab_intel_furnitures.png",
-		    {"--resolution", "0.05", "--max-time", "5000", "--seed", seed}, -1);
+		    {"--resolution", "0.05", "--max-time", "6000", "--seed", seed}, -1);
 		EXPECT_EQ(fu["collisions"].get<int>(), 0) << "seed " << seed;
-		// measured: 0.999, 0.957, 0.980, 0.998, 1.000
-		EXPECT_GT(fu["coverage"].get<double>(), 0.9) << "seed " << seed;
+		EXPECT_TRUE(fu["complete"].get<bool>()) << "seed " << seed;
+		// measured: 0.999, 1.000, 0.998, 0.998, 1.000
+		EXPECT_GT(fu["coverage"].get<double>(), 0.95) << "seed " << seed;
 		furnitureCoverage += fu["coverage"].get<double>() / 5;
-		furnitureComplete += fu["complete"].get<bool>() ? 1 : 0;
 	}
-	EXPECT_GT(furnitureCoverage, 0.95);  // measured: 0.987
-	EXPECT_GE(furnitureComplete, 2);     // measured: seeds 1, 4 and 5
+	EXPECT_GT(furnitureCoverage, 0.98);  // measured: 0.999
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

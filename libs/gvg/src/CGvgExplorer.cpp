@@ -145,6 +145,9 @@ constexpr double kCreepSpeed = 0.1;  // [m/s] safe speed below: nearly blocked
 constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
 constexpr double kStuckTime = 60;       // [s]
 constexpr int kPlanAttempts = 3;        // watchdogs in a row with no plan: stop
+// Leaving a pocket of clutter, see checkProgress(): any free cell within
+// 4 m of the robot.
+constexpr TLeaveRule kLeavePocket{4.0, 0.0};
 // A robot that reaches no node and sees no new wall (kNoveltyCells cells
 // of [open_spaces] cell_size, 0.1 m by default) for kWanderTime is going
 // round what it has seen: stuck too.
@@ -982,7 +985,9 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		}
 		if (!plan)
 		{
-			if (!startExitReturn(pose))
+			// Exits left and no way to them: maybe a pocket of clutter
+			// (see checkProgress()).
+			if (!startExitReturn(pose) && !startExitReturn(pose, kLeavePocket))
 				stop();
 			return;
 		}
@@ -1288,8 +1293,20 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 	}
 	// No path from here over the seen space: the robot may stand where the
 	// grid, with the table legs added, leaves it no way out. Access the GVG
-	// again (gradient ascent moves it clear) and plan at the next watchdog;
-	// stop after kPlanAttempts of these in a row.
+	// again (gradient ascent moves it clear) and plan at the next watchdog.
+	// If that did not help, it may stand in a pocket of clutter longer
+	// than the plans' start disc (a passage between a wall and a row of
+	// table legs, furniture seeds 2 and 3), where the grid's walls, a cell
+	// thick, leave it less clearance than it has: out of it over any free
+	// cell, the safety layer watching. Stop after kPlanAttempts rounds.
+	if ((startFrontierTravel(pose, kLeavePocket) ||
+	     startExitReturn(pose, kLeavePocket)))
+	{
+		if (logger)
+			logger("planned out of a pocket of clutter");
+		m_planFailures = 0;
+		return;
+	}
 	if (++m_planFailures >= kPlanAttempts)
 	{
 		stop();
@@ -1458,7 +1475,7 @@ bool CGvgExplorer::startExitRetry(const TPose2D& pose)
 	return false;
 }
 
-bool CGvgExplorer::startExitReturn(const TPose2D& pose)
+bool CGvgExplorer::startExitReturn(const TPose2D& pose, const TLeaveRule& leave)
 {
 	if (!m_opts.frontiers.enabled)
 		return false;
@@ -1481,7 +1498,7 @@ bool CGvgExplorer::startExitReturn(const TPose2D& pose)
 			continue;
 		auto path = pathTo(
 		    m_openSpaces, {pose.x, pose.y}, {n.pose.x, n.pose.y},
-		    m_opts.frontiers, m_opts.openSpaces.free_probability);
+		    m_opts.frontiers, m_opts.openSpaces.free_probability, leave);
 		if (path && (!best || path->length < best->length))
 		{
 			best = std::move(path);
@@ -1604,16 +1621,18 @@ void CGvgExplorer::endLook()
 	m_passedThrough = false;
 }
 
-bool CGvgExplorer::startFrontierTravel(const TPose2D& pose)
+bool CGvgExplorer::startFrontierTravel(
+    const TPose2D& pose, const TLeaveRule& leave)
 {
 	if (!m_opts.frontiers.enabled)
 		return false;
 	endLook();  // a re-plan (watchdog, no exit left) ends a look round
 	m_frontier = nearestFrontier(
 	    m_openSpaces, {pose.x, pose.y}, m_opts.frontiers,
-	    m_opts.openSpaces.free_probability, m_forgetFrontiers);
+	    m_opts.openSpaces.free_probability, m_forgetFrontiers, leave);
 	if (!m_frontier)
 		return false;
+	m_frontierLeave = leave;
 	if (logger)
 		logger(
 		    "t=" + std::to_string(static_cast<int>(m_time)) +
@@ -1673,12 +1692,12 @@ void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
 			m_openSpaces.addWall(q.x, q.y);
 		}
 		const TPoint2D f = m_frontier->frontier;
-		auto again =
-		    ++m_frontierReplans <= kFrontierReplans
-		        ? nearestFrontier(
-		              m_openSpaces, here, m_opts.frontiers,
-		              m_opts.openSpaces.free_probability, m_forgetFrontiers)
-		        : std::nullopt;
+		auto again = ++m_frontierReplans <= kFrontierReplans
+		                 ? nearestFrontier(
+		                       m_openSpaces, here, m_opts.frontiers,
+		                       m_opts.openSpaces.free_probability,
+		                       m_forgetFrontiers, m_frontierLeave)
+		                 : std::nullopt;
 		if (logger)
 			logger(
 			    "frontier path blocked: " +

@@ -169,7 +169,8 @@ namespace
 std::optional<TFrontierPath> planPath(
     const COpenSpaceMapper& seen, const TPoint2D& robot,
     const TFrontierOptions& o, double freeProbability,
-    const std::vector<TPoint2D>& forget, const std::optional<TPoint2D>& target)
+    const std::vector<TPoint2D>& forget, const std::optional<TPoint2D>& target,
+    const TLeaveRule& leave)
 {
 	const auto& g = seen.grid();
 	const double res = g.getResolution();
@@ -226,17 +227,18 @@ std::optional<TFrontierPath> planPath(
 	const float wide = static_cast<float>(kSightClearance / res);
 	const auto safe = [&](int x, int y) { return toNotFree(y, x) >= clear; };
 
-	// Start: the robot's cell. Within 1 m of it, cells half as clear are
-	// passable too: the robot may stand nearer to a wall than the clearance
-	// (a dead end in clutter) and must be able to leave.
+	// Start: the robot's cell; cells near it may be less clear (see
+	// TLeaveRule).
 	const int sx = g.x2idx(static_cast<float>(robot.x));
 	const int sy = g.y2idx(static_cast<float>(robot.y));
 	if (sx < 0 || sy < 0 || sx >= c.W || sy >= c.H)
 		return std::nullopt;
-	const float startRadius = static_cast<float>(1.0 / res);
+	const float startRadius = static_cast<float>(leave.radius / res);
+	const float leaveClear =
+	    std::max(1.f, static_cast<float>(leave.clearance) * clear);
 	const auto passable = [&](int x, int y)
 	{
-		return safe(x, y) || (toNotFree(y, x) >= 0.5f * clear &&
+		return safe(x, y) || (toNotFree(y, x) >= leaveClear &&
 		                      std::hypot(x - sx, y - sy) <= startRadius);
 	};
 
@@ -326,16 +328,17 @@ std::optional<TFrontierPath> planPath(
 std::optional<TFrontierPath> nearestFrontier(
     const COpenSpaceMapper& seen, const TPoint2D& robot,
     const TFrontierOptions& o, double freeProbability,
-    const std::vector<TPoint2D>& forget)
+    const std::vector<TPoint2D>& forget, const TLeaveRule& leave)
 {
-	return planPath(seen, robot, o, freeProbability, forget, std::nullopt);
+	return planPath(
+	    seen, robot, o, freeProbability, forget, std::nullopt, leave);
 }
 
 std::optional<TFrontierPath> pathTo(
     const COpenSpaceMapper& seen, const TPoint2D& robot, const TPoint2D& target,
-    const TFrontierOptions& o, double freeProbability)
+    const TFrontierOptions& o, double freeProbability, const TLeaveRule& leave)
 {
-	return planPath(seen, robot, o, freeProbability, {}, target);
+	return planPath(seen, robot, o, freeProbability, {}, target, leave);
 }
 
 }  // namespace gvgmap::gvg

@@ -100,3 +100,32 @@ TEST(frontiers, notThroughAGapTheRobotCannotPass)
 	EXPECT_FALSE(f) << "frontier at " << f->frontier.x << ", " << f->frontier.y
 	                << " goal " << f->path.back().x << ", " << f->path.back().y;
 }
+
+TEST(frontiers, outOfAPocketOverAnyFreeCell)
+{
+	// A room [0,6]x[0,5] with a 0.6 m wide, 3 m deep pocket off its north
+	// wall (x in [2.7, 3.3]): its cells are less clear than a path needs
+	// (the grid's walls are a cell thick). From 2 m inside it, the usual
+	// rule (half the clearance within 1 m of the robot) finds no way back
+	// into the room; any free cell within 4 m does.
+	const std::vector<TWall> walls = {
+	    {{0, 0}, {6, 0}},     {{6, 0}, {6, 5}},    {{6, 5}, {3.3, 5}},
+	    {{2.7, 5}, {0, 5}},   {{0, 5}, {0, 0}},    {{2.7, 5}, {2.7, 8}},
+	    {{3.3, 5}, {3.3, 8}}, {{2.7, 8}, {3.3, 8}}};
+	gvg::COpenSpaceMapper m;
+	for (const TPoint2D p :
+	     {TPoint2D(1.5, 2.5), TPoint2D(4.5, 2.5), TPoint2D(3, 4.5),
+	      TPoint2D(3, 6), TPoint2D(3, 7)})
+		lookRound(m, walls, p);
+	const gvg::TFrontierOptions o;
+	const TPoint2D robot(3, 7), room(3, 2.5);
+	EXPECT_FALSE(gvg::pathTo(m, robot, room, o, 0.4));
+	const auto p = gvg::pathTo(m, robot, room, o, 0.4, {4.0, 0.0});
+	ASSERT_TRUE(p);
+	EXPECT_LT((p->path.back() - room).norm(), 0.35);
+	// Straight down the pocket, inside it.
+	for (const auto& q : p->path)
+		if (q.y > 5)
+			EXPECT_NEAR(q.x, 3.0, 0.2);
+	EXPECT_NEAR(p->length, 4.5, 0.5);
+}

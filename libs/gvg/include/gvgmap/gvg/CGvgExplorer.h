@@ -339,6 +339,7 @@ private:
 	double m_frontierStart = 0;    //!< [s]
 	double m_frontierChecked = 0;  //!< [s] last check it is still one
 	int m_frontierReplans = 0;     //!< paths blocked on this trip
+	TLeaveRule m_frontierLeave;    //!< the trip's plans leave by this rule
 	std::vector<mrpt::math::TPoint2D> m_forgetFrontiers;
 	/** Since the last node the robot drove to a frontier: an arrival at a
 	 * known node adds no edge (the drive was no GVG path). */
@@ -356,7 +357,9 @@ private:
 	 * it left: that node is detected again when it comes back. */
 	bool m_wentAway = false;
 	void checkProgress(const mrpt::math::TPose2D& pose);
-	bool startFrontierTravel(const mrpt::math::TPose2D& pose);
+	/** `leave`: see frontiers.h. */
+	bool startFrontierTravel(
+	    const mrpt::math::TPose2D& pose, const TLeaveRule& leave = {});
 	/** Frontier mode along m_frontier from its start, with `replansUsed` of
 	 * the blocked-path re-plans already used. */
 	void beginFrontierMode(int replansUsed);
@@ -377,7 +380,8 @@ private:
 	bool startExitRetry(const mrpt::math::TPose2D& pose);
 	/** An unexplored exit the graph no longer leads to, driven to over the
 	 * seen free space (the nearest, each once): before stop(). */
-	bool startExitReturn(const mrpt::math::TPose2D& pose);
+	bool startExitReturn(
+	    const mrpt::math::TPose2D& pose, const TLeaveRule& leave = {});
 	/** Frontier mode to `path`'s end, then on along `bearing`: the edge
 	 * found starts at `node` through `exit`. */
 	void beginRetryTrip(

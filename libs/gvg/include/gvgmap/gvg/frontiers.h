@@ -48,23 +48,33 @@ struct TFrontierPath
 	double length = 0;              //!< [m]
 };
 
+/** Near the robot, path cells less clear than o.clearance are passable
+ * too: the robot may stand nearer to a wall than the clearance (a dead end
+ * in clutter) and must be able to leave. */
+struct TLeaveRule
+{
+	double radius = 1.0;     //!< [m] around the robot
+	double clearance = 0.5;  //!< times o.clearance; 0: any free cell
+};
+
 /** The nearest frontier by path length over cells at least o.clearance
  * from any cell not seen free (free: occupancy below freeProbability) in
- * seen.grid(); cells within one cell of a wall return are not frontiers,
- * among frontier stretches at least o.min_length long and farther than
- * o.forget_radius from every point of `forget`. nullopt if none is
- * reachable from `robot`. */
+ * seen.grid() (less near the robot: `leave`); cells within
+ * one cell of a wall return are not frontiers, among frontier stretches at
+ * least o.min_length long and farther than o.forget_radius from every
+ * point of `forget`. nullopt if none is reachable from `robot`. */
 std::optional<TFrontierPath> nearestFrontier(
     const COpenSpaceMapper& seen, const mrpt::math::TPoint2D& robot,
     const TFrontierOptions& o, double freeProbability,
-    const std::vector<mrpt::math::TPoint2D>& forget);
+    const std::vector<mrpt::math::TPoint2D>& forget,
+    const TLeaveRule& leave = {});
 
 /** The path over the same cells to one within 0.3 m of `target`
  * (frontier = target); nullopt if there is none. */
 std::optional<TFrontierPath> pathTo(
     const COpenSpaceMapper& seen, const mrpt::math::TPoint2D& robot,
     const mrpt::math::TPoint2D& target, const TFrontierOptions& o,
-    double freeProbability);
+    double freeProbability, const TLeaveRule& leave = {});
 
 /** Whether p is still a frontier: a free cell within `radius` of it has a
  * never-observed neighbour. */
