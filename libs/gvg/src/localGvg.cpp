@@ -124,11 +124,38 @@ bool badIntersection(const ISegment& s, const ISegment& t)
 	       (d3 == 0 && onSeg(c, d, a)) || (d4 == 0 && onSeg(c, d, b));
 }
 
+/** atan2(y, x) within 1.2e-5 rad (measured over the whole circle; the
+ * polynomial of atan on [0, 1] is Abramowitz & Stegun 4.4.49). */
+double approxAtan2(double y, double x)
+{
+	const double ax = std::abs(x), ay = std::abs(y);
+	const double hi = std::max(ax, ay), lo = std::min(ax, ay);
+	const double z = hi > 0 ? lo / hi : 0.0, z2 = z * z;
+	double t =
+	    z * (0.9998660 +
+	         z2 * (-0.3302995 +
+	               z2 * (0.1801410 + z2 * (-0.0851330 + z2 * 0.0208351))));
+	if (ay > ax)
+		t = M_PI_2 - t;
+	if (x < 0)
+		t = M_PI - t;
+	return y < 0 ? -t : t;
+}
+
 // Is p (robot frame) in the free space seen by the scan?
 struct TVisibility
 {
-	const laser::TFilteredScan& scan;
-	double margin, maxRange;
+	TVisibility(const laser::TFilteredScan& s, double margin_, double maxRange_)
+	    : scan(s), margin(margin_), maxRange(maxRange_)
+	{
+		fast = !s.freeRange.empty() && s.beamStep != 0;
+		if (!fast)
+			return;
+		invStep = 1 / s.beamStep;
+		tol = kError / std::abs(s.beamStep);
+		last = static_cast<long>(s.freeRange.size()) - 1;
+		maxF = static_cast<double>(s.freeRange.size()) - 0.5;
+	}
 	bool operator()(const TPoint2D& p) const
 	{
 		const double dx = p.x - scan.sensorX, dy = p.y - scan.sensorY;
@@ -137,7 +164,53 @@ struct TVisibility
 			return false;
 		if (r < 0.05)
 			return true;
-		return r < scan.freeRangeAt(std::atan2(dy, dx)) - margin;
+		return r < freeRangeTowards(dx, dy) - margin;
+	}
+
+private:
+	/** Bound on the error of the approximate bearing [rad]: 4x that of
+	 * approxAtan2(), far above the rounding errors (1e-15) of either way. */
+	static constexpr double kError = 5e-5;
+	const laser::TFilteredScan& scan;
+	double margin, maxRange;
+	bool fast = false;
+	double invStep = 0, tol = 0, maxF = 0;  // tol: kError in beams
+	long last = 0;
+
+	/** scan.freeRangeAt(std::atan2(dy, dx)), exactly, mostly without atan2
+	 * and remainder (~10 % of computeLocalGvg): the beam pair is found from
+	 * an approximate bearing whenever its error cannot change the pair;
+	 * near a beam boundary the exact computation decides. */
+	double freeRangeTowards(double dx, double dy) const
+	{
+		if (fast)
+		{
+			double d = approxAtan2(dy, dx) - scan.firstBeamBearing;
+			if (d > M_PI)
+				d -= 2 * M_PI;
+			else if (d < -M_PI)
+				d += 2 * M_PI;
+			// Not near the wrap of std::remainder(., 2 pi) at +-pi.
+			if (std::abs(d) < M_PI - 2 * kError)
+			{
+				// freeRangeAt(): beams floor(f) and the next, clamped; 0
+				// outside [-0.5, n - 0.5].
+				const double f = d * invStep;
+				if (f + tol < -0.5 || f - tol > maxF)
+					return 0;
+				if (f - tol >= -0.5 && f + tol <= maxF)
+				{
+					const long i = f > 0 ? static_cast<long>(f) : 0;
+					if ((i == 0 || f - tol >= static_cast<double>(i)) &&
+					    (i == last || f + tol < static_cast<double>(i + 1)))
+					{
+						const auto& fr = scan.freeRange;
+						return std::min(fr[i], fr[std::min(i + 1, last)]);
+					}
+				}
+			}
+		}
+		return scan.freeRangeAt(std::atan2(dy, dx));
 	}
 };
 
@@ -400,7 +473,7 @@ TLocalGvg computeLocalGvg(
 		        : s.second;
 		return TSite{p, p, true};
 	};
-	const TVisibility visible{scan, o.visibility_margin, o.max_range};
+	const TVisibility visible(scan, o.visibility_margin, o.max_range);
 
 	// 2. Graph of the kept GVG: accepted vertices + cut leaves.
 	TGraph& g = ws.g;
