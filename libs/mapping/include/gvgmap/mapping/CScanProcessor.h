@@ -22,7 +22,18 @@ struct TScanProcessorOptions
 	laser::CWallTracker::TOptions walls;
 	laser::TEventOptions events;
 	laser::THypothesisOptions hypotheses;
-	gvg::TLocalGvgOptions localGvg;
+	/** Obstacles up to 6 m (max_range; the explorer keeps 8 m): gvgmap-build
+	 * uses the meet-points within 4 m of the robot ([gvg_builder]
+	 * max_observation_range), and a Voronoi vertex there with a clearance
+	 * below 2 m (open_space_clearance) depends only on obstacles within
+	 * 6 m. The farther ones cost ~40 % of the local GVG on SENA's hall. */
+	gvg::TLocalGvgOptions localGvg = buildLocalGvgDefaults();
+	static gvg::TLocalGvgOptions buildLocalGvgDefaults()
+	{
+		gvg::TLocalGvgOptions o;
+		o.max_range = 6.0;
+		return o;
+	}
 	/** [m] and [deg], section [local_gvg] keys min_travel / min_rotation_deg:
 	 * the local GVG is recomputed once the robot has moved this much since
 	 * the last computation (a fast laser sees the same place many times);
