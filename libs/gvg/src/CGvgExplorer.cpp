@@ -1291,22 +1291,23 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 		m_planFailures = 0;
 		return;
 	}
-	// No path from here over the seen space: the robot may stand where the
-	// grid, with the table legs added, leaves it no way out. Access the GVG
-	// again (gradient ascent moves it clear) and plan at the next watchdog.
-	// If that did not help, it may stand in a pocket of clutter longer
-	// than the plans' start disc (a passage between a wall and a row of
-	// table legs, furniture seeds 2 and 3), where the grid's walls, a cell
-	// thick, leave it less clearance than it has: out of it over any free
-	// cell, the safety layer watching. Stop after kPlanAttempts rounds.
-	if ((startFrontierTravel(pose, kLeavePocket) ||
-	     startExitReturn(pose, kLeavePocket)))
+	// No path from here over the seen space. The robot may stand in a
+	// pocket of clutter longer than the plans' start disc (a passage
+	// between a wall and a row of table legs, furniture seeds 2 and 3),
+	// where the grid's walls, a cell thick, leave it less clearance than it
+	// has: out of it over any free cell, the safety layer watching (trying
+	// this only after a round of the next step left seed 3 stuck).
+	if (startFrontierTravel(pose, kLeavePocket) ||
+	    startExitReturn(pose, kLeavePocket))
 	{
 		if (logger)
 			logger("planned out of a pocket of clutter");
 		m_planFailures = 0;
 		return;
 	}
+	// Or the grid, with the table legs added, leaves it no way out at all:
+	// access the GVG again (gradient ascent moves it clear) and plan at the
+	// next watchdog; stop after kPlanAttempts rounds in a row.
 	if (++m_planFailures >= kPlanAttempts)
 	{
 		stop();
