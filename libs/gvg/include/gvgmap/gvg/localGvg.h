@@ -15,7 +15,8 @@
  *     degree-3 vertices unless perfectly symmetric);
  *  4. each meet-point gets the bearings of its branches (its exits), and
  *     closed leaves with a large clearance are dead ends.
- * Costs 90-170 us for a real 361-beam scan (20-40 sites), most of it in
+ * Costs 77-149 us for a real 361-beam scan with max_range 8 m (44-131 us
+ * with gvgmap-build's 6 m; 20-40 sites), most of it in
  * Boost's construction: its floating-point error bound is too loose for
  * every point-segment-segment circle event of real scans; those are
  * refined in long double first (src/refinedCircles.h), and only the few
