@@ -56,6 +56,18 @@ void evaluate(const TCase& c)
 	          << ev.reference.size() << " reference), median error "
 	          << ev.stats.median_error << " m\n";
 	EXPECT_GT(ev.reference.size(), 40u);
+	// The picture's walls (free cells by a cell not free) bound the free
+	// space the reference junctions lie in: each junction is clear of them
+	// (the skeleton keeps clearance >= 0.25 m), and has one within 3 m.
+	EXPECT_GT(ev.freeBorder.size(), 5000u);
+	for (const auto& ref : ev.reference)
+	{
+		double nearest = 1e9;
+		for (const auto& b : ev.freeBorder)
+			nearest = std::min(nearest, (b - ref).norm());
+		EXPECT_GT(nearest, 0.2) << ref.x << ", " << ref.y;
+		EXPECT_LT(nearest, 3.0) << ref.x << ", " << ref.y;
+	}
 	EXPECT_GE(ev.stats.precision, c.minPrecision);
 	EXPECT_GE(ev.stats.recall, c.minRecall);
 	EXPECT_LT(ev.stats.median_error, c.maxMedianError);

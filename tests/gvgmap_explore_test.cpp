@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "gvgmap_test_helpers.h"
 
@@ -55,7 +56,7 @@ nlohmann::json explore(
 		    << name << ": " << r.err;
 	for (const auto& f :
 	     {"explore.rawlog", "ground_truth.json", "map.gvgmap", "map.json",
-	      "map.graph", "map.3Dscene", "map.png", "report.json"})
+	      "map.graph", "map.3Dscene", "map.png", "coverage.png", "report.json"})
 		EXPECT_TRUE(fs::exists(dir + "/out/" + f))
 		    << name << ": " << f << " missing";
 	return nlohmann::json::parse(readText(dir + "/out/report.json"));
@@ -190,6 +191,34 @@ TEST(gvgmap_explore, realBuildingMaps)
 	}
 	EXPECT_GE(fp, 0.85);  // measured: 0.93
 	EXPECT_GE(fr, 0.75);  // measured: 0.79
+	{
+		// Seed 5 ends in a room whose door leaves less clearance in the
+		// seen-space grid than the robot had coming in: it must still plan
+		// its way out to the last frontiers (two rooms in the south-west,
+		// coverage 0.93 when it stopped there).
+		std::string out;
+		const auto f5 = explore(
+		    maps + "Freiburg79_scan.png",
+		    {"--resolution", "0.05", "--max-time", "1200", "--seed", "5"}, -1,
+		    &out);
+		EXPECT_TRUE(f5["complete"].get<bool>());
+		EXPECT_EQ(f5["collisions"].get<int>(), 0);
+		const double coverage = f5["coverage"].get<double>();
+		EXPECT_GT(coverage, 0.97);  // measured: 0.999
+		// coverage.png: reachable cells seen (green) and unseen (red) give
+		// the same ratio.
+		const cv::Mat3b img = cv::imread(out + "/coverage.png");
+		ASSERT_FALSE(img.empty());
+		int seen = 0, unseen = 0;
+		for (const auto& px : img)
+		{
+			seen += px == cv::Vec3b(150, 230, 150) ? 1 : 0;
+			unseen += px == cv::Vec3b(40, 40, 230) ? 1 : 0;
+		}
+		ASSERT_GT(seen + unseen, 100000);  // 0.05 m cells of a 36 x 14 m floor
+		EXPECT_NEAR(
+		    static_cast<double>(seen) / (seen + unseen), coverage, 1e-9);
+	}
 
 	// Intel: the mean of three seeds (single runs swing with the start).
 	double p = 0, r = 0;

@@ -89,6 +89,7 @@ int main(int argc, char** argv)
 			json = gvgmap::mapping::evalToJson(ev, o);
 			r.truthTrajectory = ev.path;
 			r.referenceJunctions = ev.reference;
+			r.scanPoints = ev.freeBorder;  // the reference grid's walls
 			r.title = "gvgmap-eval: squares = reference junctions";
 		}
 		std::cout << json;

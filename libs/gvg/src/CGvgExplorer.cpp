@@ -985,9 +985,13 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		}
 		if (!plan)
 		{
-			// Exits left and no way to them: maybe a pocket of clutter
-			// (see checkProgress()).
-			if (!startExitReturn(pose) && !startExitReturn(pose, kLeavePocket))
+			// Exits left and no way to them, or no frontier: maybe a pocket
+			// of clutter (see checkProgress()), or a room whose door leaves
+			// less clearance in the grid than the robot had coming in
+			// (Freiburg 079 seed 5 ended in one with two rooms unseen).
+			if (!startExitReturn(pose) &&
+			    !startExitReturn(pose, kLeavePocket) &&
+			    !startFrontierTravel(pose, kLeavePocket))
 				stop();
 			return;
 		}

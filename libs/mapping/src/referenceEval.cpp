@@ -55,6 +55,12 @@ TReferenceEval evaluateAgainstLog(
 	mrpt::math::TPoint2D origin;
 	const cv::Mat1b freeMask =
 	    gvg::buildFreeMaskFromScans(scans, o.resolution, origin, o.grid);
+	for (int r = 1; r + 1 < freeMask.rows; r++)
+		for (int c = 1; c + 1 < freeMask.cols; c++)
+			if (freeMask(r, c) && !(freeMask(r - 1, c) && freeMask(r + 1, c) &&
+			                        freeMask(r, c - 1) && freeMask(r, c + 1)))
+				ev.freeBorder.push_back(gvg::gridCellCentre(
+				    c, r, freeMask.rows, o.resolution, origin));
 	auto skOpts = o.skeleton;
 	skOpts.resolution_m = o.resolution;
 	const auto sk =

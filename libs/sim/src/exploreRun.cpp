@@ -8,6 +8,8 @@
 #include <gvgmap/topo/textIo.h>
 #include <mrpt/system/CTicTac.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <cmath>
 #include <random>
 
@@ -85,6 +87,34 @@ void markSeen(
 				seen(c.y, c.x) = 255;
 		}
 	}
+}
+/** coverage.png: the reachable free cells the laser saw (green) and those
+ * it never saw (red), walls black, north up, one pixel per raster cell:
+ * where the coverage ratio of report.json was lost. */
+void writeCoveragePng(
+    const TWorldRaster& r, const cv::Mat1b& reachable, const cv::Mat1b& seen,
+    const std::string& path)
+{
+	cv::Mat3b img(r.rows(), r.cols(), cv::Vec3b(255, 255, 255));
+	for (int row = 0; row < r.rows(); row++)
+	{
+		// Row 0 of the raster is its lowest y: flipped so that y is up.
+		cv::Vec3b* out = img.ptr<cv::Vec3b>(r.rows() - 1 - row);
+		for (int col = 0; col < r.cols(); col++)
+		{
+			if (r.occupied(row, col))
+				out[col] = cv::Vec3b(0, 0, 0);
+			else if (reachable(row, col))
+				out[col] = seen(row, col) ? cv::Vec3b(150, 230, 150)
+				                          : cv::Vec3b(40, 40, 230);
+		}
+	}
+	std::vector<uchar> buf;
+	if (!cv::imencode(".png", img, buf))
+		throw std::runtime_error("PNG encoding failed for " + path);
+	topo::writeTextFileAtomically(
+	    path, [&](std::ostream& s)
+	    { s.write(reinterpret_cast<const char*>(buf.data()), buf.size()); });
 }
 }  // namespace
 
@@ -173,6 +203,7 @@ TExploreResult runExploration(
 	render.title =
 	    "gvgmap-explore: " + world.name + " (squares: true meet-points)";
 	topo::writeMapPng(render, dir + "map.png");
+	writeCoveragePng(raster, reachable, seen, dir + "coverage.png");
 	topo::writeMap3DScene(render, dir + "map.3Dscene");
 
 	const TTruthEvalOptions eo;

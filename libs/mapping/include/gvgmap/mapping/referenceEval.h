@@ -31,6 +31,9 @@ struct TReferenceEval
 	std::vector<mrpt::math::TPoint2D> reference;  //!< junctions near path
 	std::vector<mrpt::math::TPoint2D> detected;   //!< map nodes, degree >= 3
 	std::vector<mrpt::math::TPose2D> path;        //!< logged (true) poses
+	/** Free cells of the reference grid next to a cell not free (walls and
+	 * the edge of the seen space), for pictures. */
+	std::vector<mrpt::math::TPoint2D> freeBorder;
 	gvg::TMatchStats stats;
 	size_t scans = 0;
 };
