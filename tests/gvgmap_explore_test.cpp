@@ -176,12 +176,33 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// Freiburg 079: the mean of three seeds. Each must pass the 0.85 m west
 	// door (seed 2 did not before the robot, blocked by its post, first
 	// steered back onto the GVG).
+	// The three T junctions at x = 16.03, 17.01 and 17.68 (doors offset
+	// across the corridor, 0.67 m apart, then one 1 m before them) are
+	// three nodes: the local GVG merges the pair into one crossing, whose two
+	// vertices the robot records as two junctions (they were one node, and
+	// the third matched it, on every seed before).
 	double fp = 0, fr = 0;
+	int pairJunctions = 0;
 	for (const std::string seed : {"1", "2", "3"})
 	{
+		std::string out;
 		const auto f = explore(
 		    maps + "Freiburg79_scan.png",
-		    {"--resolution", "0.05", "--max-time", "1200", "--seed", seed}, -1);
+		    {"--resolution", "0.05", "--max-time", "1200", "--seed", seed}, -1,
+		    &out);
+		const auto map = nlohmann::json::parse(readText(out + "/map.json"));
+		for (const auto& [tx, ty] :
+		     {std::pair{16.03, 11.59}, {17.01, 11.47}, {17.68, 11.54}})
+		{
+			double nearest = 1e9;
+			for (const auto& node : map["nodes"])
+				if (node["degree"].get<int>() >= 3)
+					nearest = std::min(
+					    nearest, std::hypot(
+					                 node["pose"]["x"].get<double>() - tx,
+					                 node["pose"]["y"].get<double>() - ty));
+			pairJunctions += nearest < 0.5 ? 1 : 0;
+		}
 		EXPECT_EQ(f["collisions"].get<int>(), 0) << "seed " << seed;
 		EXPECT_TRUE(f["complete"].get<bool>()) << "seed " << seed;
 		EXPECT_GT(f["coverage"].get<double>(), 0.97)  // measured: 1.00
@@ -189,8 +210,9 @@ TEST(gvgmap_explore, realBuildingMaps)
 		fp += f["eval"]["junctions"]["precision"].get<double>() / 3;
 		fr += f["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
-	EXPECT_GE(fp, 0.85);  // measured: 0.93
-	EXPECT_GE(fr, 0.75);  // measured: 0.79
+	EXPECT_GE(fp, 0.88);          // measured: 0.94
+	EXPECT_GE(fr, 0.85);          // measured: 0.88
+	EXPECT_EQ(pairJunctions, 9);  // measured: within 0.06-0.29 m
 	{
 		// Seed 5 ends in a room whose door leaves less clearance in the
 		// seen-space grid than the robot had coming in: it must still plan
@@ -257,7 +279,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	EXPECT_GE(p, 0.88);  // measured: 0.94
+	EXPECT_GE(p, 0.88);  // measured: 0.91
 	EXPECT_GE(r, 0.65);  // measured: 0.70
 	// Of the 9 room junctions, within 0.5 m: measured 8 (0.07-0.48 m; seed
 	// 2 has no junction in the south-east room).
@@ -284,8 +306,12 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// escapes by gradient ascent (seeds 6 and 8 of 10 were trapped early
 	// without it, coverage 0.41 and 0.44); one in a passage between a wall
 	// and a row of table legs plans its way out over any free cell (seeds 2
-	// and 3 stopped there with 5 exits left without it). They end at
-	// 3800-4980 s: the limit leaves 1000 s.
+	// and 3 stopped there with 5 exits left without it). Seed 3 gives up
+	// every frontier while pinned among chairs: from elsewhere they are
+	// planned again (it stopped at 0.76 coverage before). Seeds 1 and 4
+	// keep an exit they could not follow whose way leads over the seen
+	// space to a known node 3.4 m on (a chair leg on the straight line):
+	// explored. They end at 3990-5750 s.
 	double furnitureCoverage = 0;
 	for (const std::string seed : {"1", "2", "3", "4", "5"})
 	{
@@ -294,11 +320,11 @@ TEST(gvgmap_explore, realBuildingMaps)
 		    {"--resolution", "0.05", "--max-time", "6000", "--seed", seed}, -1);
 		EXPECT_EQ(fu["collisions"].get<int>(), 0) << "seed " << seed;
 		EXPECT_TRUE(fu["complete"].get<bool>()) << "seed " << seed;
-		// measured: 0.999, 1.000, 0.998, 0.998, 1.000
+		// measured: 1.000, 1.000, 1.000, 1.000, 0.985
 		EXPECT_GT(fu["coverage"].get<double>(), 0.95) << "seed " << seed;
 		furnitureCoverage += fu["coverage"].get<double>() / 5;
 	}
-	EXPECT_GT(furnitureCoverage, 0.98);  // measured: 0.999
+	EXPECT_GT(furnitureCoverage, 0.98);  // measured: 0.997
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

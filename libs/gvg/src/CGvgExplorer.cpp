@@ -162,11 +162,27 @@ constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
 constexpr double kRetryMaxPath = 15.0;  // [m] idem
 // [rad] a node's exits closer than this are one branch (the way in too).
 constexpr double kSameExitAngle = 0.6;
+// Offset doors (see TCandidate::pairViews): the two T junctions are 0.5 m
+// apart at least (nearer, the truth makes them one); a pair needs this many
+// fresh near views, more than those showing one junction.
+constexpr double kPairMinSeparation = 0.5;
+constexpr int kPairViews = 3;
+// See m_blockedFrontiers: forgotten within this of where given up [m], and
+// for good after this many give-ups.
+constexpr double kBlockedFrom = 3.0;
+constexpr int kBlockedTries = 2;
+// [m] a known node this far from a candidate or farther is another one if
+// the local GVG shows a junction nearer to it (seenElsewhere())
+constexpr double kElsewhereFrom = 0.6;
 // [m] beyond twice its node's clearance: frontiers this near an exit's
 // way keep it (see frontierBeyond()).
 constexpr double kFrontierBeyond = 3.0;
 // An exit left at the end that points at a known node this well leads there.
 const double kNodeBeyondAngle = mrpt::DEG2RAD(15.0);
+constexpr double kNodeBeyondDetour = 1.5;  // path length / distance, at most
+const double kNodeBeyondWayAngle = mrpt::DEG2RAD(30.0);  // with such a path
+// From an exit point (it may lie beside a table leg): any free cell near it.
+constexpr TLeaveRule kLeaveExit{0.5, 0.0};
 constexpr double kFrontierStep = 0.1;  // [m] samples along the exit's way
 constexpr int kRetryTrips = 3;         // see planToRetry()
 constexpr int kEdgeAmnesties = 3;      // edges given up, tried again
@@ -472,7 +488,7 @@ uint32_t CGvgExplorer::addOrMatchNode(
 	{
 		const double d =
 		    std::hypot(n.pose.x - c.position.x, n.pose.y - c.position.y);
-		if (d < bestD)
+		if (d < bestD && !seenElsewhere({n.pose.x, n.pose.y}, c.position))
 		{
 			bestD = d;
 			best = static_cast<int>(n.id);
@@ -485,6 +501,30 @@ uint32_t CGvgExplorer::addOrMatchNode(
 		return static_cast<uint32_t>(best);
 	}
 	isNew = true;
+	return createNode(c, pose);
+}
+
+bool CGvgExplorer::seenElsewhere(
+    const TPoint2D& node, const TPoint2D& candidate) const
+{
+	const double d = (node - candidate).norm();
+	if (!m_gvgPose || d < kElsewhereFrom)
+		return false;
+	const mrpt::poses::CPose2D at(*m_gvgPose);
+	for (const auto& m : m_gvg.meetPoints)
+		for (const auto& v : m.vertices)
+		{
+			TPoint2D q;
+			at.composePoint(v.x, v.y, q.x, q.y);
+			if ((q - candidate).norm() >= kPairMinSeparation &&
+			    (q - node).norm() < 0.5 * d)
+				return true;
+		}
+	return false;
+}
+
+uint32_t CGvgExplorer::createNode(const TCandidate& c, const TPose2D& pose)
+{
 	TMeetPoint n;
 	n.id = static_cast<uint32_t>(m_graph.nodes.size());
 	n.pose = TPose2D(c.position.x, c.position.y, pose.phi);
@@ -528,6 +568,149 @@ int CGvgExplorer::drivenExit(uint32_t node, double bearing)
 		    "node " + std::to_string(node) + ": new exit " +
 		    std::to_string(static_cast<int>(mrpt::RAD2DEG(bearing))));
 	return static_cast<int>(n.exits.size()) - 1;
+}
+
+void CGvgExplorer::notePair(TCandidate& c, const TCandidate& v) const
+{
+	const auto& q = v.vertices;
+	const bool pair = q.size() == 2 &&
+	                  (q[0] - q[1]).norm() >= kPairMinSeparation &&
+	                  (q[0] - q[1]).norm() <= m_opts.localGvg.merge_distance;
+	if (!pair)
+	{
+		c.singleViews++;
+		return;
+	}
+	// Each vertex to the running mean it continues.
+	const bool swap = c.pairViews > 0 &&
+	                  (q[0] - c.pairA).norm() + (q[1] - c.pairB).norm() >
+	                      (q[0] - c.pairB).norm() + (q[1] - c.pairA).norm();
+	const TPoint2D a = swap ? q[1] : q[0], b = swap ? q[0] : q[1];
+	c.pairViews++;
+	if (c.pairViews == 1)
+	{
+		c.pairA = a;
+		c.pairB = b;
+		return;
+	}
+	c.pairA = c.pairA + (a - c.pairA) * (1.0 / c.pairViews);
+	c.pairB = c.pairB + (b - c.pairB) * (1.0 / c.pairViews);
+}
+
+std::optional<std::pair<CGvgExplorer::TCandidate, CGvgExplorer::TCandidate>>
+CGvgExplorer::splitPair(const TCandidate& c, const TPose2D& pose) const
+{
+	if (c.deadEnd || c.pairViews < kPairViews || c.pairViews <= c.singleViews)
+		return std::nullopt;
+	const TPoint2D here(pose.x, pose.y);
+	const bool aNearer = (c.pairA - here).norm() <= (c.pairB - here).norm();
+	TCandidate near = c, far = c;
+	near.position = aNearer ? c.pairA : c.pairB;
+	far.position = aNearer ? c.pairB : c.pairA;
+	for (auto* side : {&near, &far})
+	{
+		side->exits.clear();
+		side->seenExits.clear();
+	}
+	// Each exit to the junction nearer to where it crosses the exit circle.
+	const double R = m_opts.exit_circle_radius;
+	for (double b : c.exits)
+	{
+		const TPoint2D e =
+		    c.position + TPoint2D(R * std::cos(b), R * std::sin(b));
+		auto& side = (e - near.position).norm() <= (e - far.position).norm()
+		                 ? near
+		                 : far;
+		const double nb = bearing(side.position, e);
+		side.exits.push_back(nb);
+		if (std::find(c.seenExits.begin(), c.seenExits.end(), b) !=
+		    c.seenExits.end())
+			side.seenExits.push_back(nb);
+	}
+	// Two T junctions: two exits each besides the way between them.
+	if (near.exits.size() < 2 || far.exits.size() < 2)
+		return std::nullopt;
+	near.exits.push_back(bearing(near.position, far.position));
+	far.exits.push_back(bearing(far.position, near.position));
+	return std::make_pair(near, far);
+}
+
+void CGvgExplorer::addPartner(
+    uint32_t id, const TCandidate& partner, const TPoint2D& offset,
+    double frameDelta, const TPose2D& pose)
+{
+	const double cd = std::cos(frameDelta), sd = std::sin(frameDelta);
+	const TPoint2D a(m_graph.nodes[id].pose.x, m_graph.nodes[id].pose.y);
+	const TPoint2D at =
+	    a +
+	    TPoint2D(cd * offset.x - sd * offset.y, sd * offset.x + cd * offset.y);
+	// Known: a node nearer to it than to `id` (seen as a pair before).
+	int best = -1;
+	double bestD = m_opts.same_node_distance;
+	for (const auto& n : m_graph.nodes)
+	{
+		const TPoint2D p(n.pose.x, n.pose.y);
+		if (n.id != id && (p - at).norm() < bestD &&
+		    (p - at).norm() < (p - a).norm())
+		{
+			bestD = (p - at).norm();
+			best = static_cast<int>(n.id);
+		}
+	}
+	uint32_t pid;
+	if (best >= 0)
+	{
+		pid = static_cast<uint32_t>(best);
+		m_graph.nodes[pid].visits++;
+	}
+	else
+	{
+		TCandidate q = partner;
+		q.position = at;
+		for (auto* list : {&q.exits, &q.seenExits})
+			for (double& b : *list)
+				b = wrapToPi(b + frameDelta);
+		pid = createNode(q, TPose2D(pose.x, pose.y, pose.phi + frameDelta));
+		auto walls = m_walls;
+		for (auto& [dir, len] : walls)
+			dir = laser::wrapHalfPi(dir + frameDelta);
+		m_nodeWalls[pid] = walls;
+	}
+	for (const auto& e : m_graph.edges)
+		if ((e.from == id && e.to == pid) || (e.from == pid && e.to == id))
+			return;
+	const TPoint2D b(m_graph.nodes[pid].pose.x, m_graph.nodes[pid].pose.y);
+	const int ka = drivenExit(id, bearing(a, b));
+	const int kb = drivenExit(pid, bearing(b, a));
+	if (ka < 0 || kb < 0)
+		return;
+	const auto& f = m_graph.nodes[id].pose;
+	TGvgEdge e;
+	e.id = static_cast<uint32_t>(m_graph.edges.size());
+	e.from = id;
+	e.to = pid;
+	e.length = (b - a).norm();
+	e.polyline = {
+	    {0, 0},
+	    {std::cos(f.phi) * (b.x - a.x) + std::sin(f.phi) * (b.y - a.y),
+	     -std::sin(f.phi) * (b.x - a.x) + std::cos(f.phi) * (b.y - a.y)}};
+	// Both ends seen in the same views: as certain as a node's position.
+	e.relPose.mean =
+	    mrpt::poses::CPose2D(m_graph.nodes[pid].pose - m_graph.nodes[id].pose);
+	e.relPose.cov.setZero();
+	e.relPose.cov(0, 0) = e.relPose.cov(1, 1) = 0.05 * 0.05;
+	e.relPose.cov(2, 2) = mrpt::DEG2RAD(0.5) * mrpt::DEG2RAD(0.5);
+	m_graph.edges.push_back(e);
+	for (const auto& [n, k] : {std::pair{id, ka}, {pid, kb}})
+	{
+		m_graph.nodes[n].exits[k].edge = e.id;
+		m_graph.nodes[n].exits[k].explored = true;
+	}
+	if (logger)
+		logger(
+		    "offset pair: node " + std::to_string(pid) + " at (" +
+		    std::to_string(b.x) + ", " + std::to_string(b.y) +
+		    ") joined to node " + std::to_string(id));
 }
 
 void CGvgExplorer::leaveThrough(uint32_t node, int exit)
@@ -714,7 +897,8 @@ double CGvgExplorer::refineHeading(
 	return std::clamp(delta, guess - range, guess + range);
 }
 
-void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
+void CGvgExplorer::arrive(
+    const TCandidate& c, const TPose2D& pose, const TCandidate* partner)
 {
 	m_noveltyTime = m_time;  // a node reached: progress
 	bool isNew = false;
@@ -946,21 +1130,26 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 		}
 		node.exits[in].explored = true;
 	}
+	if (partner)  // may reallocate the nodes: `node` is not used below
+		addPartner(
+		    id, *partner, partner->position - c.position, frameDelta, pose);
 	m_frontierTrip = false;
 	// Next: an unexplored exit here, or the nearest node with one.
 	auto plan = planNextExit(m_graph, id, m_avoidEdges, m_avoidExits);
 	if (logger)
 	{
 		std::string ex;
-		for (const auto& e : node.exits)
+		const auto& arrived = m_graph.nodes[id];
+		for (const auto& e : arrived.exits)
 			ex += " " +
 			      std::to_string(static_cast<int>(mrpt::RAD2DEG(e.bearing))) +
 			      (e.explored ? "x" : "o");
 		logger(
 		    "t=" + std::to_string(static_cast<int>(m_time)) + " arrive " +
 		    (isNew ? "new " : "known ") + std::to_string(id) + " at (" +
-		    std::to_string(node.pose.x) + ", " + std::to_string(node.pose.y) +
-		    ") from " + std::to_string(m_prevNode) + " exits" + ex + " -> " +
+		    std::to_string(arrived.pose.x) + ", " +
+		    std::to_string(arrived.pose.y) + ") from " +
+		    std::to_string(m_prevNode) + " exits" + ex + " -> " +
 		    (plan ? "goal " + std::to_string(plan->goal) + " hops " +
 		                std::to_string(plan->path.size())
 		          : std::string("done")));
@@ -989,9 +1178,14 @@ void CGvgExplorer::arrive(const TCandidate& c, const TPose2D& pose)
 			// of clutter (see checkProgress()), or a room whose door leaves
 			// less clearance in the grid than the robot had coming in
 			// (Freiburg 079 seed 5 ended in one with two rooms unseen).
+			// Last, back the way the robot came (furniture seed 3 ended in
+			// the north-west room with a quarter of the floor unseen).
 			if (!startExitReturn(pose) &&
 			    !startExitReturn(pose, kLeavePocket) &&
-			    !startFrontierTravel(pose, kLeavePocket))
+			    !startFrontierTravel(pose, kLeavePocket) &&
+			    !startFrontierTravel(
+			        pose,
+			        {kLeavePocket.radius, kLeavePocket.clearance, &m_path}))
 				stop();
 			return;
 		}
@@ -1368,14 +1562,27 @@ std::optional<uint32_t> CGvgExplorer::nodeBeyond(uint32_t node, int exit) const
 	{
 		const TPoint2D to(m.pose.x, m.pose.y);
 		const double d = (to - from).norm();
+		const double off = std::abs(wrapToPi(bearing(from, to) - b));
 		if (m.id == node || d < m_opts.exit_circle_radius || d > far ||
-		    std::abs(wrapToPi(bearing(from, to) - b)) > kNodeBeyondAngle)
+		    off > kNodeBeyondWayAngle)
 			continue;
 		const TPoint2D u = (to - from) * (1.0 / d);
-		bool free = true;
+		bool free = off <= kNodeBeyondAngle;
 		for (double s = kFrontierStep; s < d && free; s += kFrontierStep)
 			free = m_openSpaces.isFree(from.x + s * u.x, from.y + s * u.y);
 		if (free)
+			return m.id;
+		// Among chairs the straight line touches a leg: a way over the seen
+		// space from the exit, about as long, will do (furniture seeds 1
+		// and 4 kept such an exit, 3.4 m from a node, open to the end).
+		const TPoint2D start =
+		    from + TPoint2D(
+		               m_opts.exit_circle_radius * std::cos(b),
+		               m_opts.exit_circle_radius * std::sin(b));
+		const auto way = pathTo(
+		    m_openSpaces, start, to, m_opts.frontiers,
+		    m_opts.openSpaces.free_probability, kLeaveExit);
+		if (way && way->length < kNodeBeyondDetour * d)
 			return m.id;
 	}
 	return std::nullopt;
@@ -1634,7 +1841,8 @@ bool CGvgExplorer::startFrontierTravel(
 	endLook();  // a re-plan (watchdog, no exit left) ends a look round
 	m_frontier = nearestFrontier(
 	    m_openSpaces, {pose.x, pose.y}, m_opts.frontiers,
-	    m_opts.openSpaces.free_probability, m_forgetFrontiers, leave);
+	    m_opts.openSpaces.free_probability, frontiersToForget({pose.x, pose.y}),
+	    leave);
 	if (!m_frontier)
 		return false;
 	m_frontierLeave = leave;
@@ -1662,12 +1870,37 @@ void CGvgExplorer::beginFrontierMode(int replansUsed)
 	m_turning = false;
 }
 
-void CGvgExplorer::endFrontierTravel(const TPose2D& pose)
+std::vector<TPoint2D> CGvgExplorer::frontiersToForget(
+    const TPoint2D& here) const
 {
-	// Whether reached, seen from afar or given up: not chosen again.
-	if (!m_retry)
-		m_forgetFrontiers.push_back(m_frontier->frontier);
+	auto forget = m_forgetFrontiers;
+	for (const auto& b : m_blockedFrontiers)
+		if (b.tries >= kBlockedTries || (here - b.from).norm() < kBlockedFrom)
+			forget.push_back(b.frontier);
+	return forget;
+}
+
+void CGvgExplorer::endFrontierTravel(const TPose2D& pose, bool blocked)
+{
+	// Whether reached, seen from afar or given up: not chosen again (given
+	// up on blocked paths: not from here).
 	const TPoint2D f = m_frontier->frontier;
+	const TPoint2D here(pose.x, pose.y);
+	if (!m_retry && !blocked)
+		m_forgetFrontiers.push_back(f);
+	if (!m_retry && blocked)
+	{
+		auto b = std::find_if(
+		    m_blockedFrontiers.begin(), m_blockedFrontiers.end(),
+		    [&](const TBlockedFrontier& x) {
+			    return (x.frontier - f).norm() < m_opts.frontiers.forget_radius;
+		    });
+		if (b == m_blockedFrontiers.end())
+			b = m_blockedFrontiers.insert(
+			    m_blockedFrontiers.end(), {f, here, 0});
+		b->from = here;
+		b->tries++;
+	}
 	m_frontier.reset();
 	// Access the GVG here, heading on towards the unseen space (along the
 	// corridor of an exit tried again).
@@ -1701,7 +1934,7 @@ void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
 		                 ? nearestFrontier(
 		                       m_openSpaces, here, m_opts.frontiers,
 		                       m_opts.openSpaces.free_probability,
-		                       m_forgetFrontiers, m_frontierLeave)
+		                       frontiersToForget(here), m_frontierLeave)
 		                 : std::nullopt;
 		if (logger)
 			logger(
@@ -1709,7 +1942,7 @@ void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
 			    std::string(again ? "planned again" : "given up"));
 		if (!again)
 		{
-			endFrontierTravel(pose);
+			endFrontierTravel(pose, true);
 			return;
 		}
 		m_frontier = again;
@@ -1745,7 +1978,7 @@ void CGvgExplorer::frontierStep(const TPose2D& pose, double& v, double& w)
 			            : "reached") +
 			    " at (" + std::to_string(pose.x) + ", " +
 			    std::to_string(pose.y) + "): accessing the GVG");
-		endFrontierTravel(pose);
+		endFrontierTravel(pose, false);
 		return;
 	}
 	// Pure pursuit of the path point `lookahead` beyond the nearest one.
@@ -2139,6 +2372,8 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 			for (auto& m : *list)
 			{
 				m.position = move(m.position);
+				for (auto& q : m.vertices)
+					q = move(q);
 				for (auto& b : m.exitBearings)
 					b = wrapToPi(b - rel.phi);
 			}
@@ -2208,6 +2443,8 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		cand.position = pw;
 		cand.clearance = m.clearance;
 		cand.deadEnd = deadEnd;
+		for (const auto& q : m.vertices)
+			cand.vertices.push_back(toWorld(q));
 		seen = cand;
 		seenDist = d;
 	};
@@ -2243,6 +2480,8 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 			c.clearance = seen->clearance;
 			if (dist < m_opts.near_distance && !seen->deadEnd)
 				c.seenJunction++;
+			if (recompute && dist < m_opts.near_distance && !seen->deadEnd)
+				notePair(c, *seen);
 			// A junction seen near is no dead end, whatever a view says.
 			c.deadEnd = seen->deadEnd && c.seenJunction == 0;
 		}
@@ -2272,6 +2511,8 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 				m_candidate->seenNear = dist < m_opts.near_distance ? 1 : 0;
 				m_candidate->seenJunction =
 				    dist < m_opts.near_distance && !seen->deadEnd ? 1 : 0;
+				if (recompute && dist < m_opts.near_distance && !seen->deadEnd)
+					notePair(*m_candidate, *seen);
 				m_challenger.reset();
 			}
 		}
@@ -2344,7 +2585,10 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 				    std::to_string(m_candidate->seenNear) + " votes" + vs);
 			}
 			m_mode = "follow";
-			arrive(*m_candidate, pose);
+			if (const auto pair = splitPair(*m_candidate, pose))
+				arrive(pair->first, pose, &pair->second);
+			else
+				arrive(*m_candidate, pose);
 			m_candidate.reset();
 			m_challenger.reset();
 			if (m_done)

@@ -236,10 +236,24 @@ std::optional<TFrontierPath> planPath(
 	const float startRadius = static_cast<float>(leave.radius / res);
 	const float leaveClear =
 	    std::max(1.f, static_cast<float>(leave.clearance) * clear);
+	cv::Mat1b driven;
+	if (leave.driven)
+	{
+		driven = cv::Mat1b::zeros(c.H, c.W);
+		for (const auto& p : *leave.driven)
+		{
+			const int x = g.x2idx(static_cast<float>(p.x)) - c.ox;
+			const int y = g.y2idx(static_cast<float>(p.y)) - c.oy;
+			if (x >= 0 && y >= 0 && x < c.W && y < c.H)
+				driven(y, x) = 255;
+		}
+	}
 	const auto passable = [&](int x, int y)
 	{
-		return safe(x, y) || (toNotFree(y, x) >= leaveClear &&
-		                      std::hypot(x - sx, y - sy) <= startRadius);
+		return safe(x, y) ||
+		       (toNotFree(y, x) >= leaveClear &&
+		        std::hypot(x - sx, y - sy) <= startRadius) ||
+		       (!driven.empty() && driven(y, x));
 	};
 
 	// Dijkstra over passable cells (8-connected) to the nearest goal.

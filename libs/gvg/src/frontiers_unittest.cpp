@@ -129,3 +129,32 @@ TEST(frontiers, outOfAPocketOverAnyFreeCell)
 			EXPECT_NEAR(q.x, 3.0, 0.2);
 	EXPECT_NEAR(p->length, 4.5, 0.5);
 }
+
+TEST(frontiers, backTheWayTheRobotCame)
+{
+	// The same room with a 6 m deep pocket: from 5 m inside it no rule near
+	// the robot finds the way out; over the cells the robot drove through
+	// (down the pocket's axis) there is one.
+	const std::vector<TWall> walls = {
+	    {{0, 0}, {6, 0}},      {{6, 0}, {6, 5}},      {{6, 5}, {3.3, 5}},
+	    {{2.7, 5}, {0, 5}},    {{0, 5}, {0, 0}},      {{2.7, 5}, {2.7, 11}},
+	    {{3.3, 5}, {3.3, 11}}, {{2.7, 11}, {3.3, 11}}};
+	gvg::COpenSpaceMapper m;
+	for (const TPoint2D p :
+	     {TPoint2D(1.5, 2.5), TPoint2D(4.5, 2.5), TPoint2D(3, 4.5),
+	      TPoint2D(3, 6), TPoint2D(3, 8), TPoint2D(3, 10)})
+		lookRound(m, walls, p);
+	const gvg::TFrontierOptions o;
+	const TPoint2D robot(3, 10), room(3, 2.5);
+	EXPECT_FALSE(gvg::pathTo(m, robot, room, o, 0.4, {4.0, 0.0}));
+	std::vector<mrpt::math::TPose2D> driven;
+	for (double y = 3; y <= 10; y += 0.05)
+		driven.emplace_back(3, y, -M_PI / 2);
+	const auto p = gvg::pathTo(m, robot, room, o, 0.4, {4.0, 0.0, &driven});
+	ASSERT_TRUE(p);
+	EXPECT_LT((p->path.back() - room).norm(), 0.35);
+	for (const auto& q : p->path)
+		if (q.y > 5)
+			EXPECT_NEAR(q.x, 3.0, 0.2);
+	EXPECT_NEAR(p->length, 7.5, 0.5);
+}

@@ -63,6 +63,9 @@ namespace bp = boost::polygon;
 using IPoint = bp::point_data<int>;
 using ISegment = bp::segment_data<int>;
 constexpr double kScale = 1000.0;  // metres -> integer millimetres
+// [m] merged vertices nearer than this are one junction (a crossing's two
+// Voronoi vertices; the ground truth merges within 0.3 m too)
+constexpr double kSameVertex = 0.3;
 
 IPoint toInt(const TPoint2D& p)
 {
@@ -780,8 +783,26 @@ TLocalGvg computeLocalGvg(
 				mp.exitBearings.push_back(b);
 				mp.exitOpen.push_back(open);
 			}
-		if (mp.degree() >= 3)
-			out.meetPoints.push_back(mp);
+		if (mp.degree() < 3)
+			continue;
+		std::vector<int> inCluster;
+		for (int n : grp)
+		{
+			size_t k = 0;
+			while (k < mp.vertices.size() &&
+			       (g.nodes[n].p - mp.vertices[k]).norm() >= kSameVertex)
+				k++;
+			if (k == mp.vertices.size())
+			{
+				mp.vertices.push_back(g.nodes[n].p);
+				inCluster.push_back(1);
+			}
+			else
+				mp.vertices[k] =
+				    mp.vertices[k] +
+				    (g.nodes[n].p - mp.vertices[k]) * (1.0 / ++inCluster[k]);
+		}
+		out.meetPoints.push_back(mp);
 	}
 	for (size_t n = 0; n < g.nodes.size(); n++)
 		if (g.degree(static_cast<int>(n)) == 1 && !g.nodes[n].open &&

@@ -71,6 +71,8 @@ TEST(localGvg, crossingIsOneDegreeFourMeetPoint)
 	     {{6, -1}, {6, -8}}});
 	ASSERT_EQ(g.meetPoints.size(), 1u);
 	EXPECT_EQ(g.meetPoints[0].degree(), 4u);
+	// Its Voronoi vertices (two, unless perfectly symmetric) are one.
+	EXPECT_EQ(g.meetPoints[0].vertices.size(), 1u);
 	EXPECT_NEAR(g.meetPoints[0].position.x, 5.0, 0.3);
 	EXPECT_NEAR(g.meetPoints[0].position.y, 0.0, 0.3);
 }
@@ -164,4 +166,34 @@ TEST(localGvg, boxInCorridorForksIntoTwoPassages)
 	}
 	EXPECT_EQ(left, 1);
 	EXPECT_EQ(right, 1);
+}
+
+TEST(localGvg, offsetDoorsAreOneMeetPointWithTwoVertices)
+{
+	// A 2 m corridor with 1 m branches to the left (x in [4, 5]) and to the
+	// right 0.65 m further on (x in [4.65, 5.65]): two T junctions, merged
+	// into one meet-point of degree 4 that keeps both vertices.
+	const auto g = localGvgOf(
+	    {{{-2, 1}, {4, 1}},
+	     {{5, 1}, {9, 1}},
+	     {{-2, -1}, {4.65, -1}},
+	     {{5.65, -1}, {9, -1}},
+	     {{4, 1}, {4, 8}},
+	     {{5, 1}, {5, 8}},
+	     {{4.65, -1}, {4.65, -8}},
+	     {{5.65, -1}, {5.65, -8}}});
+	ASSERT_EQ(g.meetPoints.size(), 1u);
+	const auto& mp = g.meetPoints[0];
+	EXPECT_EQ(mp.degree(), 4u);
+	ASSERT_EQ(mp.vertices.size(), 2u);
+	auto v = mp.vertices;
+	if (v[0].x > v[1].x)
+		std::swap(v[0], v[1]);
+	// Each near its branch's centre line, a little towards the far wall
+	// (measured: (4.45, 0.08) and (5.09, -0.08)).
+	EXPECT_NEAR(v[0].x, 4.5, 0.1);
+	EXPECT_NEAR(v[1].x, 5.15, 0.1);
+	EXPECT_NEAR(v[0].y, 0.08, 0.1);
+	EXPECT_NEAR(v[1].y, -0.08, 0.1);
+	EXPECT_GT((v[1] - v[0]).norm(), 0.5);  // a pair for the explorer
 }

@@ -187,7 +187,22 @@ private:
 		/** Branch directions seen crossing a circle around it (odometry
 		 * bearing, votes): its exits, measured over the approach. */
 		std::vector<std::pair<double, int>> branchVotes;
+		/** The local GVG's merged vertices in the last view (odometry
+		 * frame; see TLocalMeetPoint::vertices). */
+		std::vector<mrpt::math::TPoint2D> vertices;
+		/** Fresh near views of a junction showing two T junctions 0.5-0.8 m
+		 * apart (offset doors), at their mean positions, and those showing
+		 * one. */
+		int pairViews = 0, singleViews = 0;
+		mrpt::math::TPoint2D pairA, pairB;
 	};
+	/** Counts a fresh near view `v` of candidate `c` (see pairViews). */
+	void notePair(TCandidate& c, const TCandidate& v) const;
+	/** Two T junctions seen as one (offset doors): the one nearer the robot
+	 * and the other, each with the exits nearer to it and the way to the
+	 * other; nullopt when the views do not show such a pair. */
+	std::optional<std::pair<TCandidate, TCandidate>> splitPair(
+	    const TCandidate& c, const mrpt::math::TPose2D& pose) const;
 	void voteBranches(
 	    TCandidate& c, const TLocalGvg& L,
 	    const mrpt::math::TPose2D& pose) const;
@@ -202,7 +217,18 @@ private:
 	    const mrpt::math::TPoint2D& at, const mrpt::math::TPose2D& pose) const;
 	std::vector<double> exitsOf(
 	    const TCandidate& c, const mrpt::math::TPose2D& pose) const;
-	void arrive(const TCandidate& c, const mrpt::math::TPose2D& pose);
+	/** `partner`: the second junction of a pair (splitPair()), recorded
+	 * with an edge to this one. */
+	void arrive(
+	    const TCandidate& c, const mrpt::math::TPose2D& pose,
+	    const TCandidate* partner = nullptr);
+	/** The partner of node `id` as node: a known one nearer to it than to
+	 * `id`, else a new one; `offset` is its position from the candidate of
+	 * `id`, in the odometry frame, turned by frameDelta into the node's. */
+	void addPartner(
+	    uint32_t id, const TCandidate& partner,
+	    const mrpt::math::TPoint2D& offset, double frameDelta,
+	    const mrpt::math::TPose2D& pose);
 	void control(const TRobotScan& in, double& v, double& w);
 	/** Ends a look round and the once-per-edge pass through (a new edge, a
 	 * re-plan). */
@@ -217,6 +243,13 @@ private:
 	    double& v, double& w);
 	uint32_t addOrMatchNode(
 	    const TCandidate& c, const mrpt::math::TPose2D& pose, bool& isNew);
+	uint32_t createNode(const TCandidate& c, const mrpt::math::TPose2D& pose);
+	/** Whether the last local GVG shows a junction apart from `candidate`
+	 * and much nearer to the known `node`: then the candidate is not a
+	 * re-visit of it (a T junction 1 m from an offset-door pair). */
+	bool seenElsewhere(
+	    const mrpt::math::TPoint2D& node,
+	    const mrpt::math::TPoint2D& candidate) const;
 	void leaveThrough(uint32_t node, int exit);
 	/** The exit of `node` the robot drove through along `bearing`: the
 	 * nearest one, or a new one when a junction's nearest is far off (a
@@ -341,6 +374,20 @@ private:
 	int m_frontierReplans = 0;     //!< paths blocked on this trip
 	TLeaveRule m_frontierLeave;    //!< the trip's plans leave by this rule
 	std::vector<mrpt::math::TPoint2D> m_forgetFrontiers;
+	/** Frontiers given up because every path there was blocked: near where
+	 * that happened they are forgotten, from elsewhere another way may lead
+	 * there (a robot pinned among chairs gave up every frontier of
+	 * furniture seed 3 in a row, and later stopped with a quarter of the
+	 * floor unseen); after kBlockedTries give-ups, for good. */
+	struct TBlockedFrontier
+	{
+		mrpt::math::TPoint2D frontier, from;
+		int tries = 0;
+	};
+	std::vector<TBlockedFrontier> m_blockedFrontiers;
+	/** The frontiers not to choose from `here` (see m_blockedFrontiers). */
+	std::vector<mrpt::math::TPoint2D> frontiersToForget(
+	    const mrpt::math::TPoint2D& here) const;
 	/** Since the last node the robot drove to a frontier: an arrival at a
 	 * known node adds no edge (the drive was no GVG path). */
 	bool m_frontierTrip = false;
@@ -402,7 +449,8 @@ private:
 	/** The corridor bearing of an exit given up that may be tried again */
 	std::optional<double> retryCorridor(uint32_t node, int exit) const;
 	void frontierStep(const mrpt::math::TPose2D& pose, double& v, double& w);
-	void endFrontierTravel(const mrpt::math::TPose2D& pose);
+	/** `blocked`: given up because every path there was blocked. */
+	void endFrontierTravel(const mrpt::math::TPose2D& pose, bool blocked);
 	mrpt::math::TPose2D m_odometry{0, 0, 0};
 };
 

@@ -9,6 +9,7 @@
 #include <gvgmap/gvg/openSpaces.h>
 #include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/math/TPoint2D.h>
+#include <mrpt/math/TPose2D.h>
 
 #include <optional>
 #include <vector>
@@ -55,6 +56,10 @@ struct TLeaveRule
 {
 	double radius = 1.0;     //!< [m] around the robot
 	double clearance = 0.5;  //!< times o.clearance; 0: any free cell
+	/** Poses the robot drove through (grid frame): their cells are
+	 * passable wherever they are (the way back out of a room whose door
+	 * leaves the grid too little clearance). */
+	const std::vector<mrpt::math::TPose2D>* driven = nullptr;
 };
 
 /** The nearest frontier by path length over cells at least o.clearance

@@ -71,6 +71,11 @@ struct TLocalMeetPoint
 	double clearance = 0;  //!< distance to the nearest obstacles [m]
 	std::vector<double> exitBearings;  //!< branch directions [rad]
 	std::vector<bool> exitOpen;        //!< branch leads out of sight
+	/** The Voronoi vertices merged into it (step 3), those within 0.3 m
+	 * of each other as one, at their mean: one for a T junction or a
+	 * crossing; two 0.5-0.8 m apart are the T junctions of two doors
+	 * offset across a corridor. Degree >= 3 only. */
+	std::vector<mrpt::math::TPoint2D> vertices;
 	uint32_t degree() const
 	{
 		return static_cast<uint32_t>(exitBearings.size());
