@@ -162,11 +162,12 @@ constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
 constexpr double kRetryMaxPath = 15.0;  // [m] idem
 // [rad] a node's exits closer than this are one branch (the way in too).
 constexpr double kSameExitAngle = 0.6;
-// Offset doors (see TCandidate::pairViews): the two T junctions are 0.5 m
-// apart at least (nearer, the truth makes them one); a pair needs this many
-// fresh near views, more than those showing one junction.
-constexpr double kPairMinSeparation = 0.5;
-constexpr int kPairViews = 3;
+// Offset doors (see TCandidate::pairViews): the two T junctions are 0.4 m
+// apart at least (the truth makes those within 0.3 m one); a pair needs
+// this many fresh near views, at least as many as those showing one
+// junction (Freiburg 079's second pair shows in about half of them).
+constexpr double kPairMinSeparation = 0.4;
+constexpr int kPairViews = 2;
 // See m_blockedFrontiers: forgotten within this of where given up [m], and
 // for good after this many give-ups.
 constexpr double kBlockedFrom = 3.0;
@@ -600,7 +601,7 @@ void CGvgExplorer::notePair(TCandidate& c, const TCandidate& v) const
 std::optional<std::pair<CGvgExplorer::TCandidate, CGvgExplorer::TCandidate>>
 CGvgExplorer::splitPair(const TCandidate& c, const TPose2D& pose) const
 {
-	if (c.deadEnd || c.pairViews < kPairViews || c.pairViews <= c.singleViews)
+	if (c.deadEnd || c.pairViews < kPairViews || c.pairViews < c.singleViews)
 		return std::nullopt;
 	const TPoint2D here(pose.x, pose.y);
 	const bool aNearer = (c.pairA - here).norm() <= (c.pairB - here).norm();
@@ -2582,7 +2583,11 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 				    std::string(
 				        m_candidate->deadEnd ? "dead end" : "junction") +
 				    " seen " + std::to_string(m_candidate->seen) + " near " +
-				    std::to_string(m_candidate->seenNear) + " votes" + vs);
+				    std::to_string(m_candidate->seenNear) + " votes" + vs +
+				    " pair views " + std::to_string(m_candidate->pairViews) +
+				    "/" +
+				    std::to_string(
+				        m_candidate->pairViews + m_candidate->singleViews));
 			}
 			m_mode = "follow";
 			if (const auto pair = splitPair(*m_candidate, pose))

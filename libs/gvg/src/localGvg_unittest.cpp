@@ -195,5 +195,5 @@ TEST(localGvg, offsetDoorsAreOneMeetPointWithTwoVertices)
 	EXPECT_NEAR(v[1].x, 5.15, 0.1);
 	EXPECT_NEAR(v[0].y, 0.08, 0.1);
 	EXPECT_NEAR(v[1].y, -0.08, 0.1);
-	EXPECT_GT((v[1] - v[0]).norm(), 0.5);  // a pair for the explorer
+	EXPECT_GT((v[1] - v[0]).norm(), 0.4);  // a pair for the explorer
 }

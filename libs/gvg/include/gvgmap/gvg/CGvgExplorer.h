@@ -190,7 +190,7 @@ private:
 		/** The local GVG's merged vertices in the last view (odometry
 		 * frame; see TLocalMeetPoint::vertices). */
 		std::vector<mrpt::math::TPoint2D> vertices;
-		/** Fresh near views of a junction showing two T junctions 0.5-0.8 m
+		/** Fresh near views of a junction showing two T junctions 0.4-0.8 m
 		 * apart (offset doors), at their mean positions, and those showing
 		 * one. */
 		int pairViews = 0, singleViews = 0;

@@ -73,7 +73,7 @@ struct TLocalMeetPoint
 	std::vector<bool> exitOpen;        //!< branch leads out of sight
 	/** The Voronoi vertices merged into it (step 3), those within 0.3 m
 	 * of each other as one, at their mean: one for a T junction or a
-	 * crossing; two 0.5-0.8 m apart are the T junctions of two doors
+	 * crossing; two 0.4-0.8 m apart are the T junctions of two doors
 	 * offset across a corridor. Degree >= 3 only. */
 	std::vector<mrpt::math::TPoint2D> vertices;
 	uint32_t degree() const
