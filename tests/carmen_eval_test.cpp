@@ -76,12 +76,13 @@ void evaluate(const TCase& c)
 
 TEST(carmenEval, intelMeetPointsMatchReferenceJunctions)
 {
-	// measured: 0.69 / 0.69, median error 0.14 m
+	// measured: 0.69 / 0.69, median error 0.15 m
 	evaluate({"intel-corrected.log.gz", 0.65, 0.65, 0.25});
 }
 
 TEST(carmenEval, freiburg079MeetPointsMatchReferenceJunctions)
 {
-	// measured: 0.64 / 0.70, median error 0.35 m
-	evaluate({"freiburg-079-corrected.log.gz", 0.6, 0.65, 0.45});
+	// measured: 0.67 / 0.78, median error 0.35 m (0.64 / 0.70 before the
+	// offset-door pairs were split)
+	evaluate({"freiburg-079-corrected.log.gz", 0.62, 0.74, 0.45});
 }

@@ -841,4 +841,36 @@ TLocalGvg computeLocalGvg(
 	return out;
 }
 
+std::vector<TLocalMeetPoint> splitOffsetPair(
+    const TLocalMeetPoint& mp, double minSeparation)
+{
+	const auto& v = mp.vertices;
+	if (minSeparation <= 0 || v.size() != 2 ||
+	    (v[0] - v[1]).norm() < minSeparation)
+		return {mp};
+	std::vector<TLocalMeetPoint> half(2);
+	for (int k = 0; k < 2; k++)
+	{
+		half[k].position = v[k];
+		half[k].clearance = mp.clearance;
+		half[k].vertices = {v[k]};
+	}
+	for (size_t k = 0; k < mp.exitBearings.size(); k++)
+	{
+		const TPoint2D e = mp.position + TPoint2D(
+		                                     std::cos(mp.exitBearings[k]),
+		                                     std::sin(mp.exitBearings[k]));
+		const int h = (e - v[0]).norm() <= (e - v[1]).norm() ? 0 : 1;
+		half[h].exitBearings.push_back(std::atan2(e.y - v[h].y, e.x - v[h].x));
+		half[h].exitOpen.push_back(mp.exitOpen[k]);
+	}
+	for (int k = 0; k < 2; k++)
+	{
+		const TPoint2D o = v[1 - k];
+		half[k].exitBearings.push_back(std::atan2(o.y - v[k].y, o.x - v[k].x));
+		half[k].exitOpen.push_back(false);
+	}
+	return half;
+}
+
 }  // namespace gvgmap::gvg

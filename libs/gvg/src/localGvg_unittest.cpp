@@ -197,3 +197,39 @@ TEST(localGvg, offsetDoorsAreOneMeetPointWithTwoVertices)
 	EXPECT_NEAR(v[1].y, -0.08, 0.1);
 	EXPECT_GT((v[1] - v[0]).norm(), 0.4);  // a pair for the explorer
 }
+
+TEST(localGvg, offsetDoorsSplitIntoTwoTJunctions)
+{
+	const auto g = localGvgOf(
+	    {{{-2, 1}, {4, 1}},
+	     {{5, 1}, {9, 1}},
+	     {{-2, -1}, {4.65, -1}},
+	     {{5.65, -1}, {9, -1}},
+	     {{4, 1}, {4, 8}},
+	     {{5, 1}, {5, 8}},
+	     {{4.65, -1}, {4.65, -8}},
+	     {{5.65, -1}, {5.65, -8}}});
+	ASSERT_EQ(g.meetPoints.size(), 1u);
+	EXPECT_EQ(gvg::splitOffsetPair(g.meetPoints[0], 0).size(), 1u);  // off
+	EXPECT_EQ(gvg::splitOffsetPair(g.meetPoints[0], 0.8).size(), 1u);
+	auto two = gvg::splitOffsetPair(g.meetPoints[0], 0.4);
+	ASSERT_EQ(two.size(), 2u);
+	if (two[0].position.x > two[1].position.x)
+		std::swap(two[0], two[1]);
+	// West: the corridor west, the branch to the left, the way east to the
+	// other; east: the branch to the right, the corridor east, the way west.
+	const auto& w = two[0];
+	const auto& e = two[1];
+	ASSERT_EQ(w.degree(), 3u);
+	ASSERT_EQ(e.degree(), 3u);
+	EXPECT_NEAR(w.position.x, 4.5, 0.1);
+	EXPECT_NEAR(e.position.x, 5.15, 0.1);
+	// (bearings re-taken from each vertex to where the branches crossed
+	// the merged one's circle: within 0.4 rad)
+	EXPECT_LT(nearestExit(w, M_PI), 0.4);
+	EXPECT_LT(nearestExit(w, M_PI / 2), 0.5);
+	EXPECT_LT(nearestExit(w, 0), 0.4);
+	EXPECT_LT(nearestExit(e, -M_PI / 2), 0.5);
+	EXPECT_LT(nearestExit(e, 0), 0.4);
+	EXPECT_LT(nearestExit(e, M_PI), 0.4);
+}

@@ -40,8 +40,15 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	 * horizon of the paper, "typically about 5 m" (4.0 m: nearer views are more
 	 * accurate) */
 	double max_observation_range = 4.0;
-	/** [m] an observation this close to a track supports it (0.8) */
-	double track_match_distance = 0.8;
+	/** [m] an observation this close to a track supports it (0.5: the
+	 * two T junctions of doors offset across a corridor, 0.6 m apart, are
+	 * two tracks) */
+	double track_match_distance = 0.5;
+	/** [m] a local meet-point merged from two Voronoi vertices this far
+	 * apart or farther (TLocalMeetPoint::vertices) is observed as two
+	 * junctions, each with the branches nearer to it and the way to the
+	 * other: offset doors (0.4; 0: off) */
+	double offset_pair_separation = 0.4;
 	uint32_t min_observations = 3;  //!< to confirm a track (3)
 	/** [m] confirmed when the robot has come this close (2.0) */
 	double confirm_distance = 2.0;

@@ -91,6 +91,14 @@ struct TLocalGvg
 	size_t numSites = 0;  //!< Voronoi input sites
 };
 
+/** A meet-point merged from two vertices at least minSeparation apart (the
+ * T junctions of doors offset across a corridor) as two: each at its
+ * vertex, with the exits nearer to it (where they cross a 1 m circle around
+ * the merged one) and the way to the other. Otherwise, or when
+ * minSeparation <= 0, the meet-point itself. */
+std::vector<TLocalMeetPoint> splitOffsetPair(
+    const TLocalMeetPoint& mp, double minSeparation);
+
 TLocalGvg computeLocalGvg(
     const laser::TFilteredScan& scan, const laser::TSegmentation& seg,
     const TLocalGvgOptions& opts);
