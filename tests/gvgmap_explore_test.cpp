@@ -25,6 +25,18 @@ std::string world(const std::string& name)
 	return std::string(GVGMAP_SOURCE_DIR) + "/share/gvgmap/worlds/" + name +
 	       ".yaml";
 }
+// [m] from (x, y) to the nearest node of degree >= 3 of a map.json
+double nearestJunction(const nlohmann::json& map, double x, double y)
+{
+	double nearest = 1e9;
+	for (const auto& node : map["nodes"])
+		if (node["degree"].get<int>() >= 3)
+			nearest = std::min(
+			    nearest, std::hypot(
+			                 node["pose"]["x"].get<double>() - x,
+			                 node["pose"]["y"].get<double>() - y));
+	return nearest;
+}
 nlohmann::json explore(
     const std::string& name, const std::vector<std::string>& extra,
     int expectCode = 0, std::string* outDir = nullptr)
@@ -198,16 +210,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		      {17.68, 11.54},
 		      {24.23, 11.41},
 		      {24.83, 11.49}})
-		{
-			double nearest = 1e9;
-			for (const auto& node : map["nodes"])
-				if (node["degree"].get<int>() >= 3)
-					nearest = std::min(
-					    nearest, std::hypot(
-					                 node["pose"]["x"].get<double>() - tx,
-					                 node["pose"]["y"].get<double>() - ty));
-			pairJunctions += nearest < 0.5 ? 1 : 0;
-		}
+			pairJunctions += nearestJunction(map, tx, ty) < 0.5 ? 1 : 0;
 		EXPECT_EQ(f["collisions"].get<int>(), 0) << "seed " << seed;
 		EXPECT_TRUE(f["complete"].get<bool>()) << "seed " << seed;
 		EXPECT_GT(f["coverage"].get<double>(), 0.97)  // measured: 1.00
@@ -265,16 +268,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		const auto map = nlohmann::json::parse(readText(out + "/map.json"));
 		for (const auto& [tx, ty] :
 		     {std::pair{4.97, 24.83}, {31.78, 3.60}, {25.12, 3.60}})
-		{
-			double nearest = 1e9;
-			for (const auto& node : map["nodes"])
-				if (node["degree"].get<int>() >= 3)
-					nearest = std::min(
-					    nearest, std::hypot(
-					                 node["pose"]["x"].get<double>() - tx,
-					                 node["pose"]["y"].get<double>() - ty));
-			roomJunctions += nearest < 0.5 ? 1 : 0;
-		}
+			roomJunctions += nearestJunction(map, tx, ty) < 0.5 ? 1 : 0;
 		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
 		complete += in["complete"].get<bool>() ? 1 : 0;
 		EXPECT_GT(in["coverage"].get<double>(), 0.95) << "seed " << seed;

@@ -168,12 +168,13 @@ TEST(localGvg, boxInCorridorForksIntoTwoPassages)
 	EXPECT_EQ(right, 1);
 }
 
-TEST(localGvg, offsetDoorsAreOneMeetPointWithTwoVertices)
+namespace
 {
-	// A 2 m corridor with 1 m branches to the left (x in [4, 5]) and to the
-	// right 0.65 m further on (x in [4.65, 5.65]): two T junctions, merged
-	// into one meet-point of degree 4 that keeps both vertices.
-	const auto g = localGvgOf(
+// A 2 m corridor with 1 m branches to the left (x in [4, 5]) and to the
+// right 0.65 m further on (x in [4.65, 5.65]): two T junctions.
+gvg::TLocalGvg offsetDoors()
+{
+	return localGvgOf(
 	    {{{-2, 1}, {4, 1}},
 	     {{5, 1}, {9, 1}},
 	     {{-2, -1}, {4.65, -1}},
@@ -182,6 +183,13 @@ TEST(localGvg, offsetDoorsAreOneMeetPointWithTwoVertices)
 	     {{5, 1}, {5, 8}},
 	     {{4.65, -1}, {4.65, -8}},
 	     {{5.65, -1}, {5.65, -8}}});
+}
+}  // namespace
+
+TEST(localGvg, offsetDoorsAreOneMeetPointWithTwoVertices)
+{
+	// Merged into one meet-point of degree 4 that keeps both vertices.
+	const auto g = offsetDoors();
 	ASSERT_EQ(g.meetPoints.size(), 1u);
 	const auto& mp = g.meetPoints[0];
 	EXPECT_EQ(mp.degree(), 4u);
@@ -200,15 +208,7 @@ TEST(localGvg, offsetDoorsAreOneMeetPointWithTwoVertices)
 
 TEST(localGvg, offsetDoorsSplitIntoTwoTJunctions)
 {
-	const auto g = localGvgOf(
-	    {{{-2, 1}, {4, 1}},
-	     {{5, 1}, {9, 1}},
-	     {{-2, -1}, {4.65, -1}},
-	     {{5.65, -1}, {9, -1}},
-	     {{4, 1}, {4, 8}},
-	     {{5, 1}, {5, 8}},
-	     {{4.65, -1}, {4.65, -8}},
-	     {{5.65, -1}, {5.65, -8}}});
+	const auto g = offsetDoors();
 	ASSERT_EQ(g.meetPoints.size(), 1u);
 	EXPECT_EQ(gvg::splitOffsetPair(g.meetPoints[0], 0).size(), 1u);  // off
 	EXPECT_EQ(gvg::splitOffsetPair(g.meetPoints[0], 0.8).size(), 1u);
