@@ -153,65 +153,70 @@ void CGvgBuilder::processScan(const TBuilderInput& in)
 	observe(in);
 }
 
+void CGvgBuilder::observeMeetPoint(
+    const TLocalMeetPoint& mp, const TBuilderInput& in)
+{
+	if (mp.position.norm() > m_opts.max_observation_range)
+		return;
+	TPoint2D p;
+	in.odometry.composePoint(mp.position.x, mp.position.y, p.x, p.y);
+	TTrack* best = nullptr;
+	double bestD = m_opts.track_match_distance;
+	for (auto& t : m_tracks)
+	{
+		const double d = (t.position() - p).norm();
+		if (d < bestD)
+		{
+			bestD = d;
+			best = &t;
+		}
+	}
+	if (!best)
+	{
+		m_tracks.emplace_back();
+		best = &m_tracks.back();
+		best->firstSeen = in.timestamp;
+	}
+	// Nearer views of a meet-point are more accurate.
+	const double w = 1.0 / (0.5 + mp.position.norm());
+	best->sum = best->sum + p * w;
+	best->weight += w;
+	best->count++;
+	best->clearanceSum += mp.clearance;
+	best->lastSeenTravel = m_odometer;
+	for (size_t k = 0; k < mp.exitBearings.size(); k++)
+	{
+		const double b =
+		    mrpt::math::wrapToPi(mp.exitBearings[k] + in.odometry.phi());
+		TExitVotes* ev = nullptr;
+		for (auto& e : best->exits)
+			if (std::abs(angDiff(e.bearing, b)) < m_opts.exit_match_deg * kDeg)
+				ev = &e;
+		if (!ev)
+		{
+			best->exits.push_back({b, 0, 0});
+			ev = &best->exits.back();
+		}
+		// Running circular mean of the bearing.
+		ev->bearing = mrpt::math::wrapToPi(
+		    ev->bearing + angDiff(b, ev->bearing) / (ev->votes + 1));
+		ev->votes += 1;
+		ev->openVotes += mp.exitOpen[k] ? 1 : 0;
+	}
+}
+
 void CGvgBuilder::observe(const TBuilderInput& in)
 {
 	const TPoint2D robot = in.odometry.translation();
-	std::vector<TLocalMeetPoint> views;
 	if (in.localGvg)
 		for (const auto& mp : in.localGvg->meetPoints)
-			for (auto& v : splitOffsetPair(mp, m_opts.offset_pair_separation))
-				views.push_back(std::move(v));
-	for (const auto& mp : views)
-	{
-		if (mp.position.norm() > m_opts.max_observation_range)
-			continue;
-		TPoint2D p;
-		in.odometry.composePoint(mp.position.x, mp.position.y, p.x, p.y);
-		TTrack* best = nullptr;
-		double bestD = m_opts.track_match_distance;
-		for (auto& t : m_tracks)
 		{
-			const double d = (t.position() - p).norm();
-			if (d < bestD)
-			{
-				bestD = d;
-				best = &t;
-			}
+			if (!isOffsetPair(mp, m_opts.offset_pair_separation))
+				observeMeetPoint(mp, in);
+			else
+				for (const auto& half : splitOffsetPair(mp))
+					observeMeetPoint(half, in);
 		}
-		if (!best)
-		{
-			m_tracks.emplace_back();
-			best = &m_tracks.back();
-			best->firstSeen = in.timestamp;
-		}
-		// Nearer views of a meet-point are more accurate.
-		const double w = 1.0 / (0.5 + mp.position.norm());
-		best->sum = best->sum + p * w;
-		best->weight += w;
-		best->count++;
-		best->clearanceSum += mp.clearance;
-		best->lastSeenTravel = m_odometer;
-		for (size_t k = 0; k < mp.exitBearings.size(); k++)
-		{
-			const double b =
-			    mrpt::math::wrapToPi(mp.exitBearings[k] + in.odometry.phi());
-			TExitVotes* ev = nullptr;
-			for (auto& e : best->exits)
-				if (std::abs(angDiff(e.bearing, b)) <
-				    m_opts.exit_match_deg * kDeg)
-					ev = &e;
-			if (!ev)
-			{
-				best->exits.push_back({b, 0, 0});
-				ev = &best->exits.back();
-			}
-			// Running circular mean of the bearing.
-			ev->bearing = mrpt::math::wrapToPi(
-			    ev->bearing + angDiff(b, ev->bearing) / (ev->votes + 1));
-			ev->votes += 1;
-			ev->openVotes += mp.exitOpen[k] ? 1 : 0;
-		}
-	}
 	// Confirm, reject.
 	for (size_t i = 0; i < m_tracks.size();)
 	{

@@ -614,15 +614,14 @@ CGvgExplorer::splitPair(const TCandidate& c, const TPose2D& pose) const
 		side->seenExits.clear();
 	}
 	// Each exit to the junction nearer to where it crosses the exit circle.
-	const double R = m_opts.exit_circle_radius;
 	for (double b : c.exits)
 	{
-		const TPoint2D e =
-		    c.position + TPoint2D(R * std::cos(b), R * std::sin(b));
-		auto& side = (e - near.position).norm() <= (e - far.position).norm()
+		double nb;
+		auto& side = exitJunction(
+		                 c.position, b, m_opts.exit_circle_radius,
+		                 near.position, far.position, nb) == 0
 		                 ? near
 		                 : far;
-		const double nb = bearing(side.position, e);
 		side.exits.push_back(nb);
 		if (std::find(c.seenExits.begin(), c.seenExits.end(), b) !=
 		    c.seenExits.end())

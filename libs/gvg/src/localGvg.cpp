@@ -841,14 +841,30 @@ TLocalGvg computeLocalGvg(
 	return out;
 }
 
-std::vector<TLocalMeetPoint> splitOffsetPair(
-    const TLocalMeetPoint& mp, double minSeparation)
+int exitJunction(
+    const TPoint2D& centre, double bearing, double radius, const TPoint2D& a,
+    const TPoint2D& b, double& fromIt)
+{
+	const TPoint2D e =
+	    centre +
+	    TPoint2D(radius * std::cos(bearing), radius * std::sin(bearing));
+	const int side = (e - a).norm() <= (e - b).norm() ? 0 : 1;
+	const TPoint2D& o = side == 0 ? a : b;
+	fromIt = std::atan2(e.y - o.y, e.x - o.x);
+	return side;
+}
+
+bool isOffsetPair(const TLocalMeetPoint& mp, double minSeparation)
+{
+	return minSeparation > 0 && mp.vertices.size() == 2 &&
+	       (mp.vertices[0] - mp.vertices[1]).norm() >= minSeparation;
+}
+
+std::array<TLocalMeetPoint, 2> splitOffsetPair(const TLocalMeetPoint& mp)
 {
 	const auto& v = mp.vertices;
-	if (minSeparation <= 0 || v.size() != 2 ||
-	    (v[0] - v[1]).norm() < minSeparation)
-		return {mp};
-	std::vector<TLocalMeetPoint> half(2);
+	ASSERT_(v.size() == 2);
+	std::array<TLocalMeetPoint, 2> half;
 	for (int k = 0; k < 2; k++)
 	{
 		half[k].position = v[k];
@@ -857,11 +873,10 @@ std::vector<TLocalMeetPoint> splitOffsetPair(
 	}
 	for (size_t k = 0; k < mp.exitBearings.size(); k++)
 	{
-		const TPoint2D e = mp.position + TPoint2D(
-		                                     std::cos(mp.exitBearings[k]),
-		                                     std::sin(mp.exitBearings[k]));
-		const int h = (e - v[0]).norm() <= (e - v[1]).norm() ? 0 : 1;
-		half[h].exitBearings.push_back(std::atan2(e.y - v[h].y, e.x - v[h].x));
+		double b;
+		const int h =
+		    exitJunction(mp.position, mp.exitBearings[k], 1.0, v[0], v[1], b);
+		half[h].exitBearings.push_back(b);
 		half[h].exitOpen.push_back(mp.exitOpen[k]);
 	}
 	for (int k = 0; k < 2; k++)

@@ -210,10 +210,10 @@ TEST(localGvg, offsetDoorsSplitIntoTwoTJunctions)
 {
 	const auto g = offsetDoors();
 	ASSERT_EQ(g.meetPoints.size(), 1u);
-	EXPECT_EQ(gvg::splitOffsetPair(g.meetPoints[0], 0).size(), 1u);  // off
-	EXPECT_EQ(gvg::splitOffsetPair(g.meetPoints[0], 0.8).size(), 1u);
-	auto two = gvg::splitOffsetPair(g.meetPoints[0], 0.4);
-	ASSERT_EQ(two.size(), 2u);
+	EXPECT_FALSE(gvg::isOffsetPair(g.meetPoints[0], 0));  // off
+	EXPECT_FALSE(gvg::isOffsetPair(g.meetPoints[0], 0.8));
+	ASSERT_TRUE(gvg::isOffsetPair(g.meetPoints[0], 0.4));
+	auto two = gvg::splitOffsetPair(g.meetPoints[0]);
 	if (two[0].position.x > two[1].position.x)
 		std::swap(two[0], two[1]);
 	// West: the corridor west, the branch to the left, the way east to the

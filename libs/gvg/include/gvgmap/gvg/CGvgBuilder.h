@@ -160,6 +160,8 @@ private:
 	};
 
 	void observe(const TBuilderInput& in);
+	/** One view of a meet-point (robot frame) into the tracks. */
+	void observeMeetPoint(const TLocalMeetPoint& mp, const TBuilderInput& in);
 	void confirm(TTrack& t, const TBuilderInput& in);
 	std::vector<double> exitBearingsOf(const TTrack& t) const;
 	laser::TMeetPointType classify(

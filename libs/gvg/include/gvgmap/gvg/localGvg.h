@@ -27,6 +27,7 @@
 #include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/math/TPoint2D.h>
 
+#include <array>
 #include <vector>
 
 namespace gvgmap::gvg
@@ -91,13 +92,24 @@ struct TLocalGvg
 	size_t numSites = 0;  //!< Voronoi input sites
 };
 
-/** A meet-point merged from two vertices at least minSeparation apart (the
- * T junctions of doors offset across a corridor) as two: each at its
- * vertex, with the exits nearer to it (where they cross a 1 m circle around
- * the merged one) and the way to the other. Otherwise, or when
- * minSeparation <= 0, the meet-point itself. */
-std::vector<TLocalMeetPoint> splitOffsetPair(
-    const TLocalMeetPoint& mp, double minSeparation);
+/** Of two junctions `a`, `b` merged into a meet-point at `centre`, the one
+ * its exit at `bearing` belongs to: the nearer to where the exit crosses a
+ * circle of `radius` around the centre (0: a, 1: b). `fromIt` receives the
+ * exit's bearing from that junction. */
+int exitJunction(
+    const mrpt::math::TPoint2D& centre, double bearing, double radius,
+    const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b,
+    double& fromIt);
+
+/** Whether mp was merged from two vertices at least minSeparation apart
+ * (the T junctions of doors offset across a corridor); false when
+ * minSeparation <= 0. */
+bool isOffsetPair(const TLocalMeetPoint& mp, double minSeparation);
+
+/** An offset pair (isOffsetPair()) as two meet-points, each at its vertex,
+ * with the exits nearer to it (exitJunction(), 1 m circle) and the way to
+ * the other. */
+std::array<TLocalMeetPoint, 2> splitOffsetPair(const TLocalMeetPoint& mp);
 
 TLocalGvg computeLocalGvg(
     const laser::TFilteredScan& scan, const laser::TSegmentation& seg,
