@@ -1,8 +1,8 @@
-/* gvgmap-explore end to end on the shipped worlds it explores completely
- * today (straight, l_turn, t_junction, crossing, dead_end, obstacle, loop,
- * grid3x3), laser only, with the default sensor and odometry noise: complete,
- * no collision, the true GVG topology, every meet-point within 0.5 m. The other
- * worlds are not claimed (see README, Open points). */
+/* gvgmap-explore end to end, laser only, with the default sensor and
+ * odometry noise: every shipped world complete, with no collision, the true
+ * GVG topology and every meet-point within 0.5 m; the real building maps of
+ * ../shared (complete, no collision, coverage, junction precision/recall
+ * floors below the measured values; README, Results). */
 #include <algorithm>
 #include <cctype>
 #include <nlohmann/json.hpp>
@@ -252,8 +252,8 @@ TEST(gvgmap_explore, realBuildingMaps)
 	}
 
 	// Intel: the mean of three seeds (single runs swing with the start).
-	double p = 0, r = 0;
-	int complete = 0, roomJunctions = 0;
+	double p = 0, r = 0, corridorRecall = 0;
+	int complete = 0, roomJunctions = 0, offCentreJunctions = 0;
 	for (const std::string seed : {"1", "2", "3"})
 	{
 		std::string out;
@@ -269,18 +269,28 @@ TEST(gvgmap_explore, realBuildingMaps)
 		for (const auto& [tx, ty] :
 		     {std::pair{4.97, 24.83}, {31.78, 3.60}, {25.12, 3.60}})
 			roomJunctions += nearestJunction(map, tx, ty) < 0.5 ? 1 : 0;
+		// Two rooms whose door is off the middle of the long side: the robot
+		// goes to the nearer end; the junction is where the look round saw
+		// the way in meet the axis (it was missed on every seed before).
+		for (const auto& [tx, ty] : {std::pair{33.93, 9.18}, {11.10, 32.60}})
+			offCentreJunctions += nearestJunction(map, tx, ty) < 0.5 ? 1 : 0;
 		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
 		complete += in["complete"].get<bool>() ? 1 : 0;
 		EXPECT_GT(in["coverage"].get<double>(), 0.95) << "seed " << seed;
 		p += in["eval"]["junctions"]["precision"].get<double>() / 3;
 		r += in["eval"]["junctions"]["recall"].get<double>() / 3;
+		corridorRecall +=
+		    in["eval"]["corridor_junctions"]["recall"].get<double>() / 3;
 	}
 	// Every exit explored (seeds 1-10 at 2400 s: 9/10, README). Seed 2
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	EXPECT_GE(p, 0.88);  // measured: 0.91
-	EXPECT_GE(r, 0.65);  // measured: 0.70
+	EXPECT_GE(p, 0.88);  // measured: 0.90
+	EXPECT_GE(r, 0.68);  // measured: 0.75
+	// The true junctions outside halls and rooms' open spaces
+	EXPECT_GE(corridorRecall, 0.76);   // measured: 0.83
+	EXPECT_GE(offCentreJunctions, 3);  // of 6; measured: 4 (0.01-0.22 m)
 	// Of the 9 room junctions, within 0.5 m: measured 8 (0.07-0.48 m; seed
 	// 2 has no junction in the south-east room).
 	EXPECT_GE(roomJunctions, 7);

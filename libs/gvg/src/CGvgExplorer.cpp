@@ -213,7 +213,14 @@ constexpr double kLookBeyond = 0.5;
 // kAxisEndMin from the junction), the way in at least this far off the axis
 // [rad].
 constexpr double kAxisEndMin = 0.4, kAxisEndMax = 3.0;
-constexpr double kAxisWayIn = 1.5;  // [m] the way in is taken this far out
+// A door off the middle of the long side: the robot goes to the nearer
+// end; the axis is then from there to an end seen up to this far [m].
+constexpr double kAxisFarEnd = 5.0;
+// A junction the look's views show within this [m] of where the way in
+// meets the axis is where it is (the way in is curved near the end).
+constexpr double kAxisSnap = 0.8;
+constexpr double kAxisWayOff = 0.6;  // [m] see axisJunction()
+constexpr double kAxisWayIn = 1.5;   // [m] the way in is taken this far out
 constexpr int kAxisViews = 3;
 const double kAxisAcross = mrpt::DEG2RAD(50.0);
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
@@ -1294,7 +1301,7 @@ void CGvgExplorer::lookStep(
 			const TPoint2D pw = toWorld(m.position);
 			const double d = (pw - c.position).norm();
 			// The ends of a room's axis, perhaps (axisJunction()).
-			if (!lookedThrough(pw) && d >= kAxisEndMin && d < kAxisEndMax &&
+			if (!lookedThrough(pw) && d >= kAxisEndMin && d < kAxisFarEnd &&
 			    enclosedDeadEnd(
 			        pw, m.clearance, m.exitBearings.front() + pose.phi))
 				addView(m_lookAxisEnds, pw, m_opts.track_distance);
@@ -1306,6 +1313,13 @@ void CGvgExplorer::lookStep(
 				continue;
 			addView(m_lookDeadEnds, pw, m_opts.track_distance);
 		}
+		for (const auto& m : L.meetPoints)
+		{
+			const TPoint2D pw = toWorld(m.position);
+			const double d = (pw - c.position).norm();
+			if (d >= kAxisEndMin && d < kAxisFarEnd)
+				addView(m_lookJunctions, pw, m_opts.track_distance);
+		}
 	}
 	// One end of a room's axis seen and not yet the other: on round, the
 	// other lies on the side not faced yet.
@@ -1313,7 +1327,11 @@ void CGvgExplorer::lookStep(
 	    m_prevNode >= 0 &&
 	    std::any_of(
 	        m_lookAxisEnds.begin(), m_lookAxisEnds.end(),
-	        [](const auto& end) { return end.second >= kAxisViews; });
+	        [&](const auto& end)
+	        {
+		        return end.second >= kAxisViews &&
+		               (end.first - c.position).norm() < kAxisEndMax;
+	        });
 	const double turn =
 	    axisEnd && !axisJunction(c, pose) ? kLookTurnAxis : kLookTurn;
 	if (m_lookTurned < turn)
@@ -1335,11 +1353,20 @@ void CGvgExplorer::lookStep(
 		for (const auto& q : ends)
 			seen +=
 			    " (" + std::to_string(q.x) + ", " + std::to_string(q.y) + ")";
+		std::string axis;
+		for (const auto* list : {&m_lookAxisEnds, &m_lookJunctions})
+		{
+			axis += list == &m_lookAxisEnds ? "; axis ends" : "; junctions";
+			for (const auto& [q, n] : *list)
+				axis += " (" + std::to_string(q.x) + ", " +
+				        std::to_string(q.y) + ") x" + std::to_string(n);
+		}
 		logger(
 		    "looked round at (" + std::to_string(node.position.x) + ", " +
 		    std::to_string(node.position.y) + "): " +
 		    (seen.empty() ? std::string("a dead end")
-		                  : "dead ends beyond at" + seen));
+		                  : "dead ends beyond at" + seen) +
+		    axis);
 	}
 	const auto axis = axisJunction(node, pose);
 	if (ends.size() == 1 && !axis)
@@ -1366,6 +1393,7 @@ void CGvgExplorer::lookStep(
 	else
 		node.exits = exitsOf(node, pose);
 	m_lookAxisEnds.clear();
+	m_lookJunctions.clear();
 	m_mode = "follow";
 	arrive(node, pose);
 }
@@ -1394,34 +1422,74 @@ std::optional<CGvgExplorer::TCandidate> CGvgExplorer::axisJunction(
 	        ? m_edgePath[kIn]
 	        : end.position +
 	              TPoint2D(std::cos(back), std::sin(back)) * kAxisWayIn;
-	std::optional<TCandidate> best;
-	double bestLength = 0;
+	// Pairs of axis ends either side of `end`, each within kAxisEndMax; or
+	// `end` itself and one up to kAxisFarEnd (the door is nearer that end).
+	// The latter only with the junction seen on the axis (else the pocket
+	// behind a door leaf, seen beyond the end, would make one).
+	std::vector<std::pair<TPoint2D, TPoint2D>> axes;
 	for (size_t a = 0; a < m_lookAxisEnds.size(); a++)
+	{
+		const auto& [A, na] = m_lookAxisEnds[a];
+		if (na < kAxisViews)
+			continue;
+		axes.emplace_back(end.position, A);
+		if ((A - end.position).norm() >= kAxisEndMax)
+			continue;
 		for (size_t b = a + 1; b < m_lookAxisEnds.size(); b++)
 		{
-			const auto& [A, na] = m_lookAxisEnds[a];
 			const auto& [B, nb] = m_lookAxisEnds[b];
-			const double length = (B - A).norm();
-			if (na < kAxisViews || nb < kAxisViews || length <= bestLength)
-				continue;
-			const TPoint2D u = (B - A) * (1.0 / length);
-			const TPoint2D e = end.position - A, w = wayIn - A;
-			const double along = w.x * u.x + w.y * u.y;
-			const double across = std::abs(e.x * u.y - e.y * u.x);
-			const double axis = std::atan2(u.y, u.x);
-			if (along < kAxisEndMin || along > length - kAxisEndMin ||
-			    across > m_opts.leave_distance + kLookBeyond ||
-			    std::abs(std::sin(back - axis)) < std::sin(kAxisAcross))
-				continue;
-			TCandidate j = end;
-			j.position = A + u * along;
-			j.deadEnd = false;
-			j.seenExits = {bearing(j.position, A), bearing(j.position, B)};
-			j.exits = j.seenExits;
-			j.exits.push_back(arrivalBearing(j.position, pose));
-			bestLength = length;
-			best = j;
+			if (nb >= kAxisViews && (B - end.position).norm() < kAxisEndMax)
+				axes.emplace_back(A, B);
 		}
+	}
+	std::optional<TCandidate> best;
+	double bestLength = 0;
+	for (const auto& [A, B] : axes)
+	{
+		const double length = (B - A).norm();
+		if (length <= bestLength)
+			continue;
+		const TPoint2D u = (B - A) * (1.0 / length);
+		const TPoint2D e = end.position - A, w = wayIn - A;
+		const double along = w.x * u.x + w.y * u.y;
+		const double across = std::abs(e.x * u.y - e.y * u.x);
+		const double axis = std::atan2(u.y, u.x);
+		// The way in comes across the axis: the last metre of the approach
+		// does, or (it slid down the axis to the end) the way farther out
+		// lies well off the axis.
+		const bool wayAcross =
+		    std::abs(std::sin(back - axis)) >= std::sin(kAxisAcross) ||
+		    std::abs(w.x * u.y - w.y * u.x) >= kAxisWayOff;
+		if (along < kAxisEndMin || along > length - kAxisEndMin ||
+		    across > m_opts.leave_distance + kLookBeyond || !wayAcross)
+			continue;
+		// A junction seen on the axis near there is the place.
+		double snap = kAxisSnap;
+		std::optional<TPoint2D> seenThere;
+		for (const auto& [q, n] : m_lookJunctions)
+		{
+			const TPoint2D r = q - A;
+			const double qa = r.x * u.x + r.y * u.y;
+			const double qd = (q - (A + u * along)).norm();
+			if (n >= kAxisViews && qd < snap &&
+			    std::abs(r.x * u.y - r.y * u.x) < m_opts.track_distance &&
+			    qa >= kAxisEndMin && qa <= length - kAxisEndMin)
+			{
+				snap = qd;
+				seenThere = q;
+			}
+		}
+		if (!seenThere && A == end.position)
+			continue;
+		TCandidate j = end;
+		j.position = seenThere.value_or(A + u * along);
+		j.deadEnd = false;
+		j.seenExits = {bearing(j.position, A), bearing(j.position, B)};
+		j.exits = j.seenExits;
+		j.exits.push_back(arrivalBearing(j.position, pose));
+		bestLength = length;
+		best = j;
+	}
 	return best;
 }
 
@@ -1830,6 +1898,7 @@ void CGvgExplorer::endLook()
 	m_look.reset();
 	m_lookDeadEnds.clear();
 	m_lookAxisEnds.clear();
+	m_lookJunctions.clear();
 	m_passedThrough = false;
 }
 
@@ -2550,6 +2619,7 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 			m_look = *m_candidate;
 			m_lookDeadEnds.clear();
 			m_lookAxisEnds.clear();
+			m_lookJunctions.clear();
 			m_lookTurned = 0;
 			m_lookLastPhi.reset();
 			m_candidate.reset();
@@ -2566,7 +2636,17 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		if (ready && !m_candidate->deadEnd && m_candidate->exits.size() < 3)
 		{
 			if (passed)
+			{
+				if (logger)
+					logger(
+					    "junction at (" +
+					    std::to_string(m_candidate->position.x) + ", " +
+					    std::to_string(m_candidate->position.y) +
+					    ") passed with " +
+					    std::to_string(m_candidate->exits.size()) +
+					    " exits: dropped");
 				m_candidate.reset();
+			}
 		}
 		else if (ready)
 		{
@@ -2581,7 +2661,9 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 				    "candidate " +
 				    std::string(
 				        m_candidate->deadEnd ? "dead end" : "junction") +
-				    " seen " + std::to_string(m_candidate->seen) + " near " +
+				    " at (" + std::to_string(m_candidate->position.x) + ", " +
+				    std::to_string(m_candidate->position.y) + ") seen " +
+				    std::to_string(m_candidate->seen) + " near " +
 				    std::to_string(m_candidate->seenNear) + " votes" + vs +
 				    " pair views " + std::to_string(m_candidate->pairViews) +
 				    "/" +

@@ -85,6 +85,45 @@ TTruthPointStats matchSubsets(
 	return s;
 }
 
+// `all` restricted on the truth side to the corridor junctions.
+TTruthPointStats corridorSubset(
+    const TTruthPointStats& all, const TTrueGvg& truth)
+{
+	auto corridor = [&](uint32_t id)
+	{ return truth.meetPoints.at(id).type != "open_space"; };
+	TTruthPointStats s;
+	s.map_count = all.map_count;
+	s.precision = all.precision;
+	s.unmatched_map = all.unmatched_map;
+	for (const auto& m : truth.meetPoints)
+		if (m.degree >= 3 && corridor(m.id))
+			s.truth_count++;
+	for (size_t i = 0; i < all.matches.size(); i++)
+		if (corridor(all.matches[i].second))
+		{
+			s.matches.push_back(all.matches[i]);
+			s.errors.push_back(all.errors[i]);
+		}
+	for (uint32_t id : all.unmatched_truth)
+		if (corridor(id))
+			s.unmatched_truth.push_back(id);
+	s.matched = s.matches.size();
+	if (s.truth_count)
+		s.recall = static_cast<double>(s.matched) / s.truth_count;
+	s.f1 = s.precision + s.recall > 0
+	           ? 2 * s.precision * s.recall / (s.precision + s.recall)
+	           : 0;
+	if (!s.errors.empty())
+	{
+		std::vector<double> e = s.errors;
+		std::sort(e.begin(), e.end());
+		const size_t n = e.size();
+		s.median_error = n % 2 ? e[n / 2] : 0.5 * (e[n / 2 - 1] + e[n / 2]);
+		s.max_error = e.back();
+	}
+	return s;
+}
+
 std::pair<uint32_t, uint32_t> unordered(uint32_t a, uint32_t b)
 {
 	return {std::min(a, b), std::max(a, b)};
@@ -99,6 +138,7 @@ TTruthEval evaluateAgainstTruth(
 	TTruthEval ev;
 	ev.meetPoints = matchSubsets(map, truth, false, o.radius);
 	ev.junctions = matchSubsets(map, truth, true, o.radius);
+	ev.corridorJunctions = corridorSubset(ev.junctions, truth);
 
 	// Map node id -> true meet-point id.
 	std::map<uint32_t, uint32_t> trueOf;
@@ -196,6 +236,8 @@ std::string truthEvalToJson(const TTruthEval& e, const TTruthEvalOptions& o)
 	writePointStats(s, e.meetPoints);
 	s << ",\n  \"junctions\": ";
 	writePointStats(s, e.junctions);
+	s << ",\n  \"corridor_junctions\": ";
+	writePointStats(s, e.corridorJunctions);
 	s << ",\n  \"type_accuracy\": " << jsonNumber(e.type_accuracy)
 	  << ",\n  \"type_compared\": " << e.type_compared
 	  << ",\n  \"type_correct\": " << e.type_correct

@@ -274,3 +274,47 @@ TEST(truthEval, truthAgainstItself)
 	EXPECT_DOUBLE_EQ(ev.type_accuracy, 1.0);
 	EXPECT_NEAR(ev.meetPoints.max_error, 0, 1e-12);
 }
+
+// Corridor junctions: the true junctions not typed open_space. A hall's
+// junction (open_space, degree 3) the map leaves out lowers the junction
+// recall but not the corridor-junction recall; a map junction on it still
+// counts as correct (precision).
+TEST(truthEval, corridorJunctionsLeaveOutOpenSpaces)
+{
+	TTrueGvg t = truthT();
+	TTrueMeetPoint hall;
+	hall.id = static_cast<uint32_t>(t.meetPoints.size());  // 4
+	hall.position = {0, 10};
+	hall.degree = 3;
+	hall.clearance = 2.5;
+	hall.type = "open_space";
+	t.meetPoints.push_back(hall);
+
+	gvg::TGvgGraph g = perfectMap();
+	{
+		const auto e = evaluateAgainstTruth(g, t);
+		EXPECT_EQ(e.junctions.truth_count, 2u);
+		EXPECT_EQ(e.junctions.matched, 1u);
+		EXPECT_DOUBLE_EQ(e.junctions.recall, 0.5);
+		EXPECT_EQ(e.corridorJunctions.truth_count, 1u);
+		EXPECT_EQ(e.corridorJunctions.matched, 1u);
+		EXPECT_DOUBLE_EQ(e.corridorJunctions.recall, 1.0);
+		EXPECT_DOUBLE_EQ(e.corridorJunctions.precision, 1.0);
+		EXPECT_NEAR(e.corridorJunctions.median_error, 0.1, 1e-12);
+		EXPECT_TRUE(e.corridorJunctions.unmatched_truth.empty());
+	}
+	// The map's junction moved off the T (0.6 m): the corridor junction is
+	// missed, and a junction on the hall's counts for precision only.
+	g.nodes[3].mapPose.x = 0.6;
+	addNode(g, 0.2, 10, TMeetPointType::OpenSpace, 3);
+	const auto e = evaluateAgainstTruth(g, t);
+	EXPECT_EQ(e.corridorJunctions.matched, 0u);
+	EXPECT_DOUBLE_EQ(e.corridorJunctions.recall, 0.0);
+	EXPECT_DOUBLE_EQ(e.corridorJunctions.precision, 0.5);
+	EXPECT_EQ(e.corridorJunctions.unmatched_truth, std::vector<uint32_t>{0});
+	EXPECT_EQ(e.corridorJunctions.unmatched_map, std::vector<uint32_t>{3});
+	EXPECT_DOUBLE_EQ(e.junctions.recall, 0.5);
+	EXPECT_NE(
+	    truthEvalToJson(e, TTruthEvalOptions()).find("\"corridor_junctions\""),
+	    std::string::npos);
+}

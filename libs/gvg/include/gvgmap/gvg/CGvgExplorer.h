@@ -298,6 +298,8 @@ private:
 	std::vector<std::pair<mrpt::math::TPoint2D, int>> m_lookDeadEnds;
 	/** Dead ends seen nearer during the turn (a room's axis), views. */
 	std::vector<std::pair<mrpt::math::TPoint2D, int>> m_lookAxisEnds;
+	/** Junctions seen during the turn (where the way in meets the axis) */
+	std::vector<std::pair<mrpt::math::TPoint2D, int>> m_lookJunctions;
 	/** The junction where the way in meets a room's axis, if the look at
 	 * `end` saw the axis's two ends either side (else nullopt). */
 	std::optional<TCandidate> axisJunction(

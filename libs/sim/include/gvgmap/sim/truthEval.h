@@ -48,6 +48,15 @@ struct TTruthEval
 {
 	TTruthPointStats meetPoints;  //!< all nodes vs all true meet-points
 	TTruthPointStats junctions;   //!< degree >= 3 on both sides
+	/** The corridor junctions: the true junctions not typed "open_space"
+	 * (clearance below the truth's open_space_clearance, 2 m: not inside a
+	 * hall or a room, where the map may keep one open-space node instead
+	 * of the room's own GVG). The matching of `junctions`, restricted on
+	 * the truth side: truth_count, matched, recall, errors and
+	 * unmatched_truth are those of the corridor junctions; map_count,
+	 * precision and unmatched_map stay those of `junctions` (a map
+	 * junction is correct when it matches any true junction). */
+	TTruthPointStats corridorJunctions;
 
 	size_t type_compared = 0;  //!< matched pairs (meetPoints)
 	size_t type_correct = 0;   //!< of them, same coarse type
@@ -70,11 +79,11 @@ TTruthEval evaluateAgainstTruth(
     const gvg::TGvgGraph& map, const TTrueGvg& truth,
     const TTruthEvalOptions& o = TTruthEvalOptions());
 
-/** The metrics as a JSON object: "reference", "radius_m", "meet_points"
- * and "junctions" ({"map", "truth", "matched", "precision", "recall",
- * "f1", "median_error_m", "max_error_m", "unmatched_map",
- * "unmatched_truth", "matches": [[map id, true id, error], ...]}),
- * "type_accuracy", "type_compared", "type_correct", "edges" ({"map",
+/** The metrics as a JSON object: "reference", "radius_m", "meet_points",
+ * "junctions" and "corridor_junctions" ({"map", "truth", "matched",
+ * "precision", "recall", "f1", "median_error_m", "max_error_m",
+ * "unmatched_map", "unmatched_truth", "matches": [[map id, true id, error],
+ * ...]}), "type_accuracy", "type_compared", "type_correct", "edges" ({"map",
  * "truth", "matched", "precision", "recall", "unmatched_map",
  * "unmatched_truth"}), "topology_equal". */
 std::string truthEvalToJson(const TTruthEval& e, const TTruthEvalOptions& o);

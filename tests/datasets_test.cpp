@@ -1,0 +1,68 @@
+/* datasets/make-sim-datasets.sh: the simulated datasets it generates from
+ * the shipped worlds, with their exact ground truth. */
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "gvgmap_test_helpers.h"
+
+using namespace gvgmap::test;
+namespace fs = std::filesystem;
+
+namespace
+{
+nlohmann::json readJson(const std::string& path)
+{
+	return nlohmann::json::parse(readText(path));
+}
+size_t trueJunctions(const nlohmann::json& gt)
+{
+	size_t n = 0;
+	for (const auto& m : gt["gvg"]["meet_points"])
+		n += m["degree"].get<int>() >= 3 ? 1 : 0;
+	return n;
+}
+}  // namespace
+
+TEST(datasets, makeSimDatasets)
+{
+	const std::string dir = freshDir("datasets");
+	const std::string out = dir + "/sim";
+	const auto r = runShell(
+	    "env BIN=" + shellQuote(std::string(GVGMAP_BINARY_DIR) + "/bin") +
+	        " bash " +
+	        shellQuote(
+	            std::string(GVGMAP_SOURCE_DIR) +
+	            "/datasets/make-sim-datasets.sh") +
+	        " " + shellQuote(out),
+	    dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+
+	// t_junction: laser, odometry and camera images along the fixed path.
+	ASSERT_TRUE(fs::exists(out + "/t_junction/sim.rawlog"));
+	size_t images = 0;
+	for (const auto& e : fs::directory_iterator(out + "/t_junction/sim_Images"))
+		images += e.path().extension() == ".png" ? 1 : 0;
+	EXPECT_GT(images, 50u);
+	const auto tj = readJson(out + "/t_junction/ground_truth.json");
+	EXPECT_EQ(tj["gvg"]["meet_points"].size(), 4u);  // one T, three ends
+	ASSERT_EQ(trueJunctions(tj), 1u);
+	for (const auto& m : tj["gvg"]["meet_points"])
+		if (m["degree"].get<int>() == 3)
+		{
+			EXPECT_NEAR(m["x"].get<double>(), 0.0, 0.05);
+			EXPECT_NEAR(m["y"].get<double>(), 0.25, 0.05);
+		}
+
+	// loop and office: recorded while exploring, until no path was left.
+	for (const auto& [world, junctions] :
+	     {std::pair<std::string, size_t>{"loop", 2}, {"office", 5}})
+	{
+		ASSERT_TRUE(fs::exists(out + "/" + world + "/explore.rawlog")) << world;
+		const auto rep = readJson(out + "/" + world + "/report.json");
+		EXPECT_TRUE(rep["complete"].get<bool>()) << world;
+		EXPECT_EQ(rep["collisions"].get<int>(), 0) << world;
+		const auto gt = readJson(out + "/" + world + "/ground_truth.json");
+		EXPECT_EQ(trueJunctions(gt), junctions) << world;
+		EXPECT_GT(gt["poses"].size(), 100u) << world;
+	}
+}
