@@ -5,7 +5,7 @@
 # BIN=<build>/bin overrides where the apps are (default: build/bin).
 #  - t_junction: gvgmap-sim along a fixed path, laser + odometry + the
 #    pan-tilt camera (images in an external folder), 32 s simulated;
-#  - loop, office: gvgmap-explore runs (laser only, seed 1): the rawlog the
+#  - loop, office, grid3x3: gvgmap-explore runs (laser only, seed 1): the rawlog the
 #    robot recorded while it explored, until no path was left.
 # Each folder gets the rawlog, ground_truth.json (the world's exact GVG,
 # the true poses) and, with --build, gvgmap-build's map and gvgmap-eval's
@@ -30,7 +30,7 @@ echo "[datasets] t_junction (gvgmap-sim, with camera) -> $out/t_junction" >&2
 "$bin/gvgmap-sim" --quiet --world "$worlds/t_junction.yaml" \
   --waypoints "-8,0;0,0;0,8" --seed 1 --out "$out/t_junction"
 rawlogs=("$out/t_junction/sim.rawlog")
-for w in loop office; do
+for w in loop office grid3x3; do
   echo "[datasets] $w (gvgmap-explore, laser only) -> $out/$w" >&2
   # Exit code 2 = not complete within --max-time: still a dataset.
   "$bin/gvgmap-explore" --quiet --no-camera --world "$worlds/$w.yaml" \

@@ -1,5 +1,7 @@
 /* datasets/make-sim-datasets.sh: the simulated datasets it generates from
- * the shipped worlds, with their exact ground truth. */
+ * the shipped worlds, with their exact ground truth, and gvgmap-build's
+ * maps of them scored against it (--build): the batch pipeline a user runs
+ * on a recorded rawlog, on logs whose true GVG is known. */
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -33,7 +35,7 @@ TEST(datasets, makeSimDatasets)
 	        shellQuote(
 	            std::string(GVGMAP_SOURCE_DIR) +
 	            "/datasets/make-sim-datasets.sh") +
-	        " " + shellQuote(out),
+	        " --build " + shellQuote(out),
 	    dir);
 	ASSERT_EQ(r.exitCode, 0) << r.err;
 
@@ -53,9 +55,12 @@ TEST(datasets, makeSimDatasets)
 			EXPECT_NEAR(m["y"].get<double>(), 0.25, 0.05);
 		}
 
-	// loop and office: recorded while exploring, until no path was left.
+	// loop, office, grid3x3: recorded while exploring, until no path was
+	// left.
 	for (const auto& [world, junctions] :
-	     {std::pair<std::string, size_t>{"loop", 2}, {"office", 5}})
+	     {std::pair<std::string, size_t>{"loop", 2},
+	      {"office", 5},
+	      {"grid3x3", 9}})
 	{
 		ASSERT_TRUE(fs::exists(out + "/" + world + "/explore.rawlog")) << world;
 		const auto rep = readJson(out + "/" + world + "/report.json");
@@ -65,4 +70,27 @@ TEST(datasets, makeSimDatasets)
 		EXPECT_EQ(trueJunctions(gt), junctions) << world;
 		EXPECT_GT(gt["poses"].size(), 100u) << world;
 	}
+
+	// gvgmap-build on them: the odometry is the simulator's noisy one; its
+	// heading is corrected by scan matching against a reference scan 0.3 m
+	// back (and not at every scan: the explorer turns in place at 10 Hz)
+	// and by the walls. Before, ICP scan to scan put the crossings of
+	// grid3x3 0.3 m off and left the loop's two junctions unmatched.
+	auto junctions = [&](const std::string& w)
+	{ return readJson(out + "/" + w + "/eval.json")["junctions"]; };
+	for (const std::string w : {"t_junction", "loop", "grid3x3"})
+	{
+		const auto j = junctions(w);
+		EXPECT_DOUBLE_EQ(j["precision"].get<double>(), 1.0) << w;
+		EXPECT_DOUBLE_EQ(j["recall"].get<double>(), 1.0) << w;
+		// measured: 0.015, 0.024, 0.013 m
+		EXPECT_LT(j["median_error_m"].get<double>(), 0.1) << w;
+	}
+	// grid3x3's nine look-alike crossings: each one node, re-visited.
+	const auto grid = readJson(out + "/grid3x3/map/report.json");
+	EXPECT_EQ(grid["nodes"].get<int>(), 9);
+	EXPECT_GE(grid["revisits"].get<int>(), 9);  // measured: 12
+	// office: every door junction found, and false ones inside the rooms
+	// (measured: recall 1.0, precision 0.42).
+	EXPECT_DOUBLE_EQ(junctions("office")["recall"].get<double>(), 1.0);
 }

@@ -19,6 +19,7 @@ void TGvgBuilderOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(offset_pair_separation, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(min_observations, uint64_t, c, s);
 	MRPT_LOAD_CONFIG_VAR(confirm_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(near_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(reject_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate_per_m, double, c, s);
@@ -58,7 +59,11 @@ void TGvgBuilderOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    min_observations, "scans supporting a meet-point before confirmation");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
-	    confirm_distance, "[m] robot must come this close to confirm");
+	    confirm_distance,
+	    "[m] robot must come this close to confirm (and see it near or go "
+	    "away)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    near_distance, "[m] views this near give the position (two or more)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    reject_distance, "[m] unconfirmed tracks this far behind are rejected");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(revisit_gate, "[m] base re-visit gate");
@@ -99,6 +104,8 @@ double angDiff(double a, double b)
 	return std::remainder(a - b, 2 * M_PI);
 }
 constexpr double kDeg = M_PI / 180;
+// [m] farther than its closest approach: the robot is going away
+constexpr double kLeavingMargin = 0.2;
 }  // namespace
 
 void CGvgBuilder::breakPath()
@@ -184,6 +191,11 @@ void CGvgBuilder::observeMeetPoint(
 	best->count++;
 	best->clearanceSum += mp.clearance;
 	best->lastSeenTravel = m_odometer;
+	if (mp.position.norm() < m_opts.near_distance)
+	{
+		best->nearSum = best->nearSum + p;
+		best->nearCount++;
+	}
 	for (size_t k = 0; k < mp.exitBearings.size(); k++)
 	{
 		const double b =
@@ -226,8 +238,12 @@ void CGvgBuilder::observe(const TBuilderInput& in)
 		{
 			t.minRobotDist = dist;
 		}
+		// Near views give the position: wait for two, unless the robot
+		// goes away without them (a junction of a wide hall).
+		const bool placed = m_opts.near_distance <= 0 || t.nearCount >= 2 ||
+		                    dist > t.minRobotDist + kLeavingMargin;
 		if (t.node < 0 && t.count >= m_opts.min_observations &&
-		    dist <= m_opts.confirm_distance)
+		    dist <= m_opts.confirm_distance && placed)
 			confirm(t, in);
 		// Confirmed tracks stay while seen: later views of the same
 		// meet-point must not spawn a new one.

@@ -1,6 +1,7 @@
 #include <gvgmap/mapping/CIcpOdometry.h>
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/core/exceptions.h>
+#include <mrpt/math/wrap2pi.h>
 #include <mrpt/slam/CICP.h>
 
 #include <cmath>
@@ -20,6 +21,7 @@ void CIcpOdometry::TOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(max_iterations, uint64_t, c, s);
 	MRPT_LOAD_CONFIG_VAR(threshold_dist, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(threshold_ang_deg, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(min_translation, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(correct_translation, bool, c, s);
 	ASSERT_GE_(min_goodness, 0.0);
 	ASSERT_LE_(min_goodness, 1.0);
@@ -44,6 +46,10 @@ void CIcpOdometry::TOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    threshold_ang_deg, "[deg] ICP angular pairing threshold");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    min_translation,
+	    "[m] matched only when the odometry moved this far since the last "
+	    "scan (turning in place, the odometry is kept)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    correct_translation,
 	    "also correct the translation (false: heading only; ICP slides "
 	    "along corridors)");
@@ -55,6 +61,9 @@ mrpt::poses::CPose2D CIcpOdometry::correct(
 {
 	if (!m_enabled)
 		return inc;
+	m_sincePrev = m_sincePrev + inc;
+	if (m_prev && m_sincePrev.norm() < m_opts.min_translation)
+		return inc;  // the reference stays: match later, farther from it
 	mrpt::maps::CSimplePointsMap cur;
 	cur.insertObservation(scan);
 	mrpt::poses::CPose2D out = inc;
@@ -65,22 +74,29 @@ mrpt::poses::CPose2D CIcpOdometry::correct(
 		icp.options.thresholdDist = m_opts.threshold_dist;
 		icp.options.thresholdAng = m_opts.threshold_ang_deg * M_PI / 180;
 		mrpt::slam::CICP::TReturnInfo info;
-		const auto pdf = icp.Align(&*m_prev, &cur, inc, info);
+		const auto pdf = icp.Align(&*m_prev, &cur, m_sincePrev, info);
 		const mrpt::poses::CPose2D est = pdf->getMeanVal();
-		const mrpt::poses::CPose2D d = est - inc;
+		const mrpt::poses::CPose2D d = est - m_sincePrev;
 		if (info.goodness >= m_opts.min_goodness &&
 		    d.norm() <= m_opts.max_correction &&
 		    std::abs(d.phi()) <= m_opts.max_correction_deg * M_PI / 180)
 		{
-			out = m_opts.correct_translation
-			          ? est
-			          : mrpt::poses::CPose2D(inc.x(), inc.y(), est.phi());
+			// The correction since the reference, applied to this step.
+			const double dPhi =
+			    mrpt::math::wrapToPi(est.phi() - m_sincePrev.phi());
+			out =
+			    m_opts.correct_translation
+			        ? (mrpt::poses::CPose2D() -
+			           (m_sincePrev + (mrpt::poses::CPose2D() - inc))) +
+			              est
+			        : mrpt::poses::CPose2D(inc.x(), inc.y(), inc.phi() + dPhi);
 			m_accepted++;
 		}
 		else
 			m_rejected++;
 	}
 	m_prev = std::move(cur);
+	m_sincePrev = mrpt::poses::CPose2D();
 	return out;
 }
 

@@ -32,6 +32,10 @@ void TMapBuildOptions::loadFromConfigFile(
 {
 	scans.loadFromConfigFile(c);
 	icp.loadFromConfigFile(c, "icp_odometry");
+	const std::string hs = "heading_correction";
+	heading.loadFromConfigFile(c, hs);
+	heading_on_corrected_inputs = c.read_bool(
+	    hs, "heading_on_corrected_inputs", heading_on_corrected_inputs);
 	builder.loadFromConfigFile(c, "gvg_builder");
 	layout.loadFromConfigFile(c, "layout");
 	openSpaces.loadFromConfigFile(c, "open_spaces");
@@ -54,6 +58,13 @@ void TMapBuildOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
 {
 	scans.saveToConfigFile(c);
 	icp.saveToConfigFile(c, "icp_odometry");
+	heading.saveToConfigFile(c, "heading_correction");
+	c.write(
+	    "heading_correction", "heading_on_corrected_inputs",
+	    heading_on_corrected_inputs, mrpt::config::MRPT_SAVE_NAME_PADDING(),
+	    mrpt::config::MRPT_SAVE_VALUE_PADDING(),
+	    "also correct inputs that carry corrected poses (CARMEN "
+	    "*-corrected logs)");
 	builder.saveToConfigFile(c, "gvg_builder");
 	layout.saveToConfigFile(c, "layout");
 	openSpaces.saveToConfigFile(c, "open_spaces");
@@ -172,6 +183,9 @@ TMapBuildResult CMapBuilderApp::run(
 	CScanProcessor processor(options.scans);
 	std::optional<CIcpOdometry> icp;  // made at the first scan: mode auto
 	CPose2D corrected;                // odometry corrected by scan matching
+	// ... and its heading by the walls: the pose everything below uses
+	std::optional<laser::CWallHeading> wallHeading;
+	CPose2D pose, poseAtLastScan;
 	gvg::CGvgBuilder builder(options.builder);
 	gvg::COpenSpaceMapper openSpaces(options.openSpaces);
 	TScanResult sr;
@@ -228,20 +242,30 @@ TMapBuildResult CMapBuilderApp::run(
 		}
 		if (!icp)
 			icp.emplace(options.icp, it.hasTruth);
+		if (!wallHeading && options.heading.enabled &&
+		    (!it.hasTruth || options.heading_on_corrected_inputs))
+			wallHeading.emplace(
+			    options.heading, options.scans.filter,
+			    options.scans.segmentation);
 		const CPose2D step = icp->correct(*scan, inc);
 		corrected = haveScan ? corrected + step : odo;
+		pose = wallHeading
+		           ? CPose2D(wallHeading->update(*scan, corrected.asTPose()))
+		           : corrected;
+		const CPose2D poseStep = haveScan ? pose - poseAtLastScan : step;
+		poseAtLastScan = pose;
 		scanClock.Tic();
-		processor.process(*scan, step, sr);
+		processor.process(*scan, poseStep, sr);
 		gvg::TBuilderInput in;
 		in.timestamp = mrpt::Clock::toDouble(scan->timestamp);
-		in.odometry = corrected;
+		in.odometry = pose;
 		in.localGvg = sr.localGvgComputed ? &sr.localGvg : nullptr;
 		in.corridor = &sr.features.corridor;
 		if (it.hasTruth)
 			in.truth = it.truth;
 		builder.processScan(in);
 		laserUs.push_back(scanClock.Tac() * 1e6);
-		openSpaces.insertScan(*scan, corrected.asTPose());
+		openSpaces.insertScan(*scan, pose.asTPose());
 		haveScan = true;
 		odoAtLastScan = odo;
 		res.scans++;
@@ -271,7 +295,7 @@ TMapBuildResult CMapBuilderApp::run(
 		}
 
 		TScanRecord rec;
-		rec.odometry = corrected;
+		rec.odometry = pose;
 		rec.anchor = builder.anchorNode();
 		rec.anchorFrame = builder.anchorFrame();
 		if (res.scans % options.render_every_n_scans == 0)
@@ -332,6 +356,8 @@ TMapBuildResult CMapBuilderApp::run(
 	res.rejectedHypotheses = builder.rejectedTracks();
 	res.icpAccepted = icp ? icp->accepted() : 0;
 	res.icpRejected = icp ? icp->rejected() : 0;
+	res.headingAccepted = wallHeading ? wallHeading->accepted() : 0;
+	res.headingRejected = wallHeading ? wallHeading->rejected() : 0;
 	topo::TMapRenderData render;
 	for (const auto& r : records)
 	{
@@ -397,6 +423,8 @@ std::string reportToJson(const TMapBuildResult& r)
 	  << ",\n  \"rejected_hypotheses\": " << r.rejectedHypotheses
 	  << ",\n  \"icp_accepted\": " << r.icpAccepted
 	  << ",\n  \"icp_rejected\": " << r.icpRejected
+	  << ",\n  \"heading_accepted\": " << r.headingAccepted
+	  << ",\n  \"heading_rejected\": " << r.headingRejected
 	  << ",\n  \"unexplored_exits\": " << r.graph.countUnexploredExits()
 	  << ",\n  \"laser_us_per_scan_median\": "
 	  << jsonNumber(r.laserUsPerScanMedian)

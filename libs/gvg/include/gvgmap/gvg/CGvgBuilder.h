@@ -50,8 +50,13 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	 * other: offset doors (0.4; 0: off) */
 	double offset_pair_separation = 0.4;
 	uint32_t min_observations = 3;  //!< to confirm a track (3)
-	/** [m] confirmed when the robot has come this close (2.0) */
+	/** [m] confirmed when the robot has come this close (2.0), and has
+	 * seen it twice from within near_distance or goes away from it */
 	double confirm_distance = 2.0;
+	/** [m] views nearer than this give the position once there are two:
+	 * far views of a junction are biased by what is out of sight (2.5;
+	 * 0: off, confirmed on coming within confirm_distance) */
+	double near_distance = 2.5;
 	/** [m] unconfirmed tracks are dropped once the robot is this far past
 	 * them (4.0) */
 	double reject_distance = 4.0;
@@ -155,8 +160,14 @@ private:
 		double minRobotDist = 1e9;
 		double lastSeenTravel = 0;  // odometer when last observed
 		double firstSeen = 0;
-		int node = -1;  // graph node once confirmed
-		mrpt::math::TPoint2D position() const { return sum * (1.0 / weight); }
+		int node = -1;                 // graph node once confirmed
+		mrpt::math::TPoint2D nearSum;  // of the views within near_distance
+		uint32_t nearCount = 0;
+		mrpt::math::TPoint2D position() const
+		{
+			return nearCount >= 2 ? nearSum * (1.0 / nearCount)
+			                      : sum * (1.0 / weight);
+		}
 	};
 
 	void observe(const TBuilderInput& in);

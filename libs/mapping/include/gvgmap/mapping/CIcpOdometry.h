@@ -1,5 +1,6 @@
 /* gvgmap: scan-matching correction of wheel odometry (MRPT's CICP,
- * scan-to-scan with the odometry increment as the initial guess). Wheel
+ * scan to reference scan with the odometry since it as the initial guess;
+ * the reference is renewed after min_translation of motion). Wheel
  * slip makes the heading drift; re-visit recognition needs a small drift to
  * keep its gate small in a dense network of junctions. Falls back to the
  * raw increment when the match is poor (goodness below min_goodness).
@@ -32,6 +33,11 @@ public:
 		uint32_t max_iterations = 40;    //!< ICP iterations (40)
 		double threshold_dist = 0.4;     //!< [m] ICP pairing distance (0.4)
 		double threshold_ang_deg = 2;    //!< [deg] ICP angular pairing (2)
+		/** [m] the scan matched against is kept until the odometry has
+		 * moved this far from it (0: the previous scan): each match errs
+		 * by a fraction of a degree, and a fast laser turning in place
+		 * adds those errors up at every scan */
+		double min_translation = 0.3;
 		/** Also take the translation from ICP (false: heading only) */
 		bool correct_translation = false;
 
@@ -57,14 +63,19 @@ public:
 	mrpt::poses::CPose2D correct(
 	    const mrpt::obs::CObservation2DRangeScan& scan,
 	    const mrpt::poses::CPose2D& odometryIncrement);
-	void reset() { m_prev.reset(); }
+	void reset()
+	{
+		m_prev.reset();
+		m_sincePrev = mrpt::poses::CPose2D();
+	}
 	size_t accepted() const { return m_accepted; }
 	size_t rejected() const { return m_rejected; }
 
 private:
 	TOptions m_opts;
 	bool m_enabled;
-	std::optional<mrpt::maps::CSimplePointsMap> m_prev;
+	std::optional<mrpt::maps::CSimplePointsMap> m_prev;  //!< matched against
+	mrpt::poses::CPose2D m_sincePrev;  //!< odometry since m_prev, corrected
 	size_t m_accepted = 0, m_rejected = 0;
 };
 

@@ -21,6 +21,7 @@
 #include <gvgmap/mapping/CScanProcessor.h>
 #include <gvgmap/topo/render.h>
 
+#include <gvgmap/laser/CWallHeading.h>
 #include <atomic>
 #include <string>
 #include <vector>
@@ -30,7 +31,13 @@ namespace gvgmap::mapping
 struct TMapBuildOptions
 {
 	TScanProcessorOptions scans;
-	CIcpOdometry::TOptions icp;       //!< section [icp_odometry]
+	CIcpOdometry::TOptions icp;  //!< section [icp_odometry]
+	/** section [heading_correction]: the odometry heading (after ICP)
+	 * corrected with the walls' directions (laser/CWallHeading.h), as the
+	 * explorer does on-line; inputs with corrected poses are left as they
+	 * are unless `heading_on_corrected_inputs` */
+	laser::TWallHeadingOptions heading;
+	bool heading_on_corrected_inputs = false;
 	gvg::TGvgBuilderOptions builder;  //!< section [gvg_builder]
 	/** section [layout]; prior_sigma < 0 (the default) is "auto": 0.3 m
 	 * when the input carries corrected poses (CARMEN *-corrected logs:
@@ -70,6 +77,8 @@ struct TMapBuildResult
 	double wallTimeS = 0;
 	size_t revisits = 0, rejectedHypotheses = 0;
 	size_t icpAccepted = 0, icpRejected = 0;
+	/** wall heading checks that corrected the heading / were rejected */
+	size_t headingAccepted = 0, headingRejected = 0;
 	std::vector<mrpt::math::TPose2D> trajectory;       //!< map frame
 	std::vector<mrpt::math::TPose2D> truthTrajectory;  //!< when known
 };
