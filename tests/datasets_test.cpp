@@ -93,4 +93,25 @@ TEST(datasets, makeSimDatasets)
 	// office: every door junction found, and false ones inside the rooms
 	// (measured: recall 1.0, precision 0.42).
 	EXPECT_DOUBLE_EQ(junctions("office")["recall"].get<double>(), 1.0);
+
+	// With dead ends as nodes ([gvg_builder] dead_end_distance, off by
+	// default): every meet-point of grid3x3, its 12 dead ends too (9 of 21
+	// without).
+	const std::string ini = dir + "/dead_ends.ini";
+	writeText(ini, "[gvg_builder]\ndead_end_distance = 0.8\n");
+	const std::string bin = std::string(GVGMAP_BINARY_DIR) + "/bin/";
+	const auto b = runShell(
+	    shellQuote(bin + "gvgmap-build") + " --quiet --input " +
+	        shellQuote(out + "/grid3x3/explore.rawlog") + " --out " +
+	        shellQuote(dir + "/de") + " --config " + shellQuote(ini) + " && " +
+	        shellQuote(bin + "gvgmap-eval") + " --map " +
+	        shellQuote(dir + "/de/map.gvgmap") + " --gt " +
+	        shellQuote(out + "/grid3x3/ground_truth.json") + " --json " +
+	        shellQuote(dir + "/de/eval.json"),
+	    dir);
+	ASSERT_EQ(b.exitCode, 0) << b.err;
+	const auto all = readJson(dir + "/de/eval.json")["meet_points"];
+	EXPECT_EQ(all["truth"].get<int>(), 21);
+	EXPECT_DOUBLE_EQ(all["recall"].get<double>(), 1.0);
+	EXPECT_DOUBLE_EQ(all["precision"].get<double>(), 1.0);
 }

@@ -20,6 +20,7 @@ void TGvgBuilderOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(min_observations, uint64_t, c, s);
 	MRPT_LOAD_CONFIG_VAR(confirm_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(near_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(dead_end_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(reject_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate_per_m, double, c, s);
@@ -64,6 +65,9 @@ void TGvgBuilderOptions::saveToConfigFile(
 	    "away)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    near_distance, "[m] views this near give the position (two or more)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    dead_end_distance,
+	    "[m] a dead end is a node once the robot came this close (0: none)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    reject_distance, "[m] unconfirmed tracks this far behind are rejected");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(revisit_gate, "[m] base re-visit gate");
@@ -161,7 +165,7 @@ void CGvgBuilder::processScan(const TBuilderInput& in)
 }
 
 void CGvgBuilder::observeMeetPoint(
-    const TLocalMeetPoint& mp, const TBuilderInput& in)
+    const TLocalMeetPoint& mp, const TBuilderInput& in, bool deadEnd)
 {
 	if (mp.position.norm() > m_opts.max_observation_range)
 		return;
@@ -171,6 +175,8 @@ void CGvgBuilder::observeMeetPoint(
 	double bestD = m_opts.track_match_distance;
 	for (auto& t : m_tracks)
 	{
+		if (t.deadEnd != deadEnd)
+			continue;
 		const double d = (t.position() - p).norm();
 		if (d < bestD)
 		{
@@ -183,6 +189,7 @@ void CGvgBuilder::observeMeetPoint(
 		m_tracks.emplace_back();
 		best = &m_tracks.back();
 		best->firstSeen = in.timestamp;
+		best->deadEnd = deadEnd;
 	}
 	// Nearer views of a meet-point are more accurate.
 	const double w = 1.0 / (0.5 + mp.position.norm());
@@ -224,11 +231,14 @@ void CGvgBuilder::observe(const TBuilderInput& in)
 		for (const auto& mp : in.localGvg->meetPoints)
 		{
 			if (!isOffsetPair(mp, m_opts.offset_pair_separation))
-				observeMeetPoint(mp, in);
+				observeMeetPoint(mp, in, false);
 			else
 				for (const auto& half : splitOffsetPair(mp))
-					observeMeetPoint(half, in);
+					observeMeetPoint(half, in, false);
 		}
+	if (in.localGvg && m_opts.dead_end_distance > 0)
+		for (const auto& mp : in.localGvg->deadEnds)
+			observeMeetPoint(mp, in, true);
 	// Confirm, reject.
 	for (size_t i = 0; i < m_tracks.size();)
 	{
@@ -242,8 +252,11 @@ void CGvgBuilder::observe(const TBuilderInput& in)
 		// goes away without them (a junction of a wide hall).
 		const bool placed = m_opts.near_distance <= 0 || t.nearCount >= 2 ||
 		                    dist > t.minRobotDist + kLeavingMargin;
+		// A dead end only once the robot drove to it.
+		const bool reached =
+		    !t.deadEnd || t.minRobotDist <= m_opts.dead_end_distance;
 		if (t.node < 0 && t.count >= m_opts.min_observations &&
-		    dist <= m_opts.confirm_distance && placed)
+		    dist <= m_opts.confirm_distance && placed && reached)
 			confirm(t, in);
 		// Confirmed tracks stay while seen: later views of the same
 		// meet-point must not spawn a new one.
@@ -383,7 +396,15 @@ void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 {
 	TMeetPoint seen;
 	const TPoint2D pos = t.position();
-	const auto exits = exitBearingsOf(t);
+	auto exits = exitBearingsOf(t);
+	if (t.deadEnd && exits.size() != 1 && !t.exits.empty())
+	{
+		// A dead end has one way out: the most seen.
+		const auto most = std::max_element(
+		    t.exits.begin(), t.exits.end(),
+		    [](const auto& a, const auto& b) { return a.votes < b.votes; });
+		exits = {most->bearing};
+	}
 	seen.degree = static_cast<uint32_t>(exits.size());
 	seen.clearance = t.clearanceSum / t.count;
 	seen.pose = {pos.x, pos.y, in.odometry.phi()};
@@ -416,6 +437,10 @@ void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 			continue;
 		// Nearer than same_place_distance it is the same place whatever
 		// the local views say (two meet-points cannot be that close).
+		// A dead end and a junction are never one place (a door niche's end
+		// lies within a metre of the corridor's junction at its door).
+		if ((n.degree <= 1) != (seen.degree <= 1))
+			continue;
 		const bool samePlace = d < m_opts.same_place_distance;
 		if (!samePlace && std::abs(int(n.degree) - int(seen.degree)) > 1)
 			continue;
@@ -423,7 +448,11 @@ void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 		for (const auto& e : n.exits)
 			known.push_back(e.bearing);
 		int matched = 0;
-		const double rot = alignExits(exits, known, matched);
+		// One exit tells little of the rotation drift (its bearing at a
+		// room's end swings with the view): a dead end keeps the odometry's.
+		double rot = alignExits(exits, known, matched);
+		if (seen.degree <= 1)
+			rot = 0;
 		const int needed =
 		    std::max(1, int(std::min(exits.size(), known.size())) - 1);
 		if (!samePlace && matched < needed)

@@ -57,6 +57,13 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	 * far views of a junction are biased by what is out of sight (2.5;
 	 * 0: off, confirmed on coming within confirm_distance) */
 	double near_distance = 2.5;
+	/** [m] > 0: a dead end (a closed end of the local GVG) becomes a node
+	 * once the robot has come this close to it, i.e. drove to the end
+	 * (passing by, the end of a side branch is a room or a door niche).
+	 * 0 (default): no dead-end nodes. 0.8 maps every meet-point of the
+	 * simulated loop and 3x3-grid explorations, but the re-visits of
+	 * look-alike room ends bend the layout of whole buildings (README) */
+	double dead_end_distance = 0;
 	/** [m] unconfirmed tracks are dropped once the robot is this far past
 	 * them (4.0) */
 	double reject_distance = 4.0;
@@ -161,6 +168,7 @@ private:
 		double lastSeenTravel = 0;  // odometer when last observed
 		double firstSeen = 0;
 		int node = -1;                 // graph node once confirmed
+		bool deadEnd = false;          // a track of dead-end views
 		mrpt::math::TPoint2D nearSum;  // of the views within near_distance
 		uint32_t nearCount = 0;
 		mrpt::math::TPoint2D position() const
@@ -172,7 +180,8 @@ private:
 
 	void observe(const TBuilderInput& in);
 	/** One view of a meet-point (robot frame) into the tracks. */
-	void observeMeetPoint(const TLocalMeetPoint& mp, const TBuilderInput& in);
+	void observeMeetPoint(
+	    const TLocalMeetPoint& mp, const TBuilderInput& in, bool deadEnd);
 	void confirm(TTrack& t, const TBuilderInput& in);
 	std::vector<double> exitBearingsOf(const TTrack& t) const;
 	laser::TMeetPointType classify(
