@@ -282,17 +282,16 @@ TEST(gvgmap_explore, realBuildingMaps)
 		corridorRecall +=
 		    in["eval"]["corridor_junctions"]["recall"].get<double>() / 3;
 	}
-	// Every exit explored (seeds 1-10 at 2400 s: 9/10, README). Seed 2
+	// Every exit explored (seeds 1-10 at 2400 s: 10/10, README). Seed 2
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	EXPECT_GE(p, 0.88);  // measured: 0.90
+	EXPECT_GE(p, 0.88);  // measured: 0.92
 	EXPECT_GE(r, 0.68);  // measured: 0.75
 	// The true junctions outside halls and rooms' open spaces
-	EXPECT_GE(corridorRecall, 0.76);   // measured: 0.83
-	EXPECT_GE(offCentreJunctions, 3);  // of 6; measured: 4 (0.01-0.22 m)
-	// Of the 9 room junctions, within 0.5 m: measured 8 (0.07-0.48 m; seed
-	// 2 has no junction in the south-east room).
+	EXPECT_GE(corridorRecall, 0.76);   // measured: 0.84
+	EXPECT_GE(offCentreJunctions, 3);  // of 6; measured: 5 (0.02-0.47 m)
+	// Of the 9 room junctions, within 0.5 m: measured 9.
 	EXPECT_GE(roomJunctions, 7);
 	// Seed 7 starts in a room whose corners are spurs: the robot must come
 	// back to its first node and go on (it toured the room for 2400 s,

@@ -219,8 +219,9 @@ constexpr double kAxisFarEnd = 5.0;
 // A junction the look's views show within this [m] of where the way in
 // meets the axis is where it is (the way in is curved near the end).
 constexpr double kAxisSnap = 0.8;
-constexpr double kAxisWayOff = 0.6;  // [m] see axisJunction()
-constexpr double kAxisWayIn = 1.5;   // [m] the way in is taken this far out
+constexpr double kAxisWayOff = 0.6;   // [m] see axisJunction()
+constexpr double kAxisWayInto = 1.0;  // [m] idem
+constexpr double kAxisWayIn = 1.5;    // [m] the way in is taken this far out
 constexpr int kAxisViews = 3;
 const double kAxisAcross = mrpt::DEG2RAD(50.0);
 const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
@@ -267,6 +268,23 @@ size_t firstOutside(
 			return k;
 	}
 	return kNotFound;
+}
+
+/** Where `path` last came into the circle of `radius` around `centre`:
+ * going back from its end, the first point outside the circle after one
+ * inside it; nullopt if it never was inside. */
+std::optional<TPoint2D> lastEntry(
+    const std::vector<TPoint2D>& path, const TPoint2D& centre, double radius)
+{
+	bool inside = false;
+	for (size_t k = path.size(); k-- > 0;)
+	{
+		const bool in = (path[k] - centre).norm() < radius;
+		if (inside && !in)
+			return path[k];
+		inside = inside || in;
+	}
+	return std::nullopt;
 }
 
 double bearing(const TPoint2D& from, const TPoint2D& to)
@@ -1457,11 +1475,11 @@ std::optional<CGvgExplorer::TCandidate> CGvgExplorer::axisJunction(
 		// The way in comes across the axis: the last metre of the approach
 		// does, or (it slid down the axis to the end) the way farther out
 		// lies well off the axis.
-		const bool wayAcross =
+		bool wayAcross =
 		    std::abs(std::sin(back - axis)) >= std::sin(kAxisAcross) ||
 		    std::abs(w.x * u.y - w.y * u.x) >= kAxisWayOff;
 		if (along < kAxisEndMin || along > length - kAxisEndMin ||
-		    across > m_opts.leave_distance + kLookBeyond || !wayAcross)
+		    across > m_opts.leave_distance + kLookBeyond)
 			continue;
 		// A junction seen on the axis near there is the place.
 		double snap = kAxisSnap;
@@ -1480,6 +1498,15 @@ std::optional<CGvgExplorer::TCandidate> CGvgExplorer::axisJunction(
 			}
 		}
 		if (!seenThere && A == end.position)
+			continue;
+		// Or it came into the junction seen on the axis from across it.
+		if (seenThere && !wayAcross)
+			if (const auto into =
+			        lastEntry(m_edgePath, *seenThere, kAxisWayInto))
+				wayAcross =
+				    std::abs(std::sin(bearing(*seenThere, *into) - axis)) >=
+				    std::sin(kAxisAcross);
+		if (!wayAcross)
 			continue;
 		TCandidate j = end;
 		j.position = seenThere.value_or(A + u * along);
