@@ -47,8 +47,8 @@ void CIcpOdometry::TOptions::saveToConfigFile(
 	    threshold_ang_deg, "[deg] ICP angular pairing threshold");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    min_translation,
-	    "[m] matched only when the odometry moved this far since the last "
-	    "scan (turning in place, the odometry is kept)");
+	    "[m] the reference scan is renewed after this much motion (0: every "
+	    "scan); in between, scans are matched against it");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    correct_translation,
 	    "also correct the translation (false: heading only; ICP slides "

@@ -58,10 +58,11 @@ void TMapBuildOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
 {
 	scans.saveToConfigFile(c);
 	icp.saveToConfigFile(c, "icp_odometry");
-	heading.saveToConfigFile(c, "heading_correction");
+	const std::string hs = "heading_correction";
+	heading.saveToConfigFile(c, hs);
 	c.write(
-	    "heading_correction", "heading_on_corrected_inputs",
-	    heading_on_corrected_inputs, mrpt::config::MRPT_SAVE_NAME_PADDING(),
+	    hs, "heading_on_corrected_inputs", heading_on_corrected_inputs,
+	    mrpt::config::MRPT_SAVE_NAME_PADDING(),
 	    mrpt::config::MRPT_SAVE_VALUE_PADDING(),
 	    "also correct inputs that carry corrected poses (CARMEN "
 	    "*-corrected logs)");

@@ -115,8 +115,8 @@ TTruthPointStats corridorSubset(
 	           : 0;
 	if (!s.errors.empty())
 	{
-		std::vector<double> e = s.errors;
-		std::sort(e.begin(), e.end());
+		// Sorted already: the matching accepts pairs by increasing distance.
+		const auto& e = s.errors;
 		const size_t n = e.size();
 		s.median_error = n % 2 ? e[n / 2] : 0.5 * (e[n / 2 - 1] + e[n / 2]);
 		s.max_error = e.back();
