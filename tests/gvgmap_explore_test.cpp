@@ -194,8 +194,11 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// into one crossing, whose two vertices the robot records as two
 	// junctions (each pair was one node, and the T at 16.03 matched it, on
 	// every seed before).
+	// The corridor's west end bends south beside a pocket: a bend in the
+	// truth. Seed 3 drove into the pocket and came out by the way south, a
+	// third exit (isSpur() drops it now).
 	double fp = 0, fr = 0;
-	int pairJunctions = 0;
+	int pairJunctions = 0, westEndJunctions = 0;
 	for (const std::string seed : {"1", "2", "3"})
 	{
 		std::string out;
@@ -211,6 +214,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		      {24.23, 11.41},
 		      {24.83, 11.49}})
 			pairJunctions += nearestJunction(map, tx, ty) < 0.5 ? 1 : 0;
+		westEndJunctions += nearestJunction(map, 6.1, 11.4) < 0.8 ? 1 : 0;
 		EXPECT_EQ(f["collisions"].get<int>(), 0) << "seed " << seed;
 		EXPECT_TRUE(f["complete"].get<bool>()) << "seed " << seed;
 		EXPECT_GT(f["coverage"].get<double>(), 0.97)  // measured: 1.00
@@ -218,8 +222,9 @@ TEST(gvgmap_explore, realBuildingMaps)
 		fp += f["eval"]["junctions"]["precision"].get<double>() / 3;
 		fr += f["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
-	EXPECT_GE(fp, 0.9);   // measured: 0.97
+	EXPECT_GE(fp, 0.95);  // measured: 1.00
 	EXPECT_GE(fr, 0.88);  // measured: 0.94
+	EXPECT_EQ(westEndJunctions, 0);
 	// of 15; measured: 14 within 0.08-0.39 m (seed 2 misses the T at 16.03)
 	EXPECT_GE(pairJunctions, 13);
 	{

@@ -414,6 +414,12 @@ private:
 	void beginFrontierMode(int replansUsed);
 	/** The end: nothing left to explore (or nothing reachable). */
 	void stop();
+	/** At the end: of two exits of a node leading the same way into one
+	 * exit of another node, a pocket (isSpur()) is dropped. */
+	void dropSpurExits();
+	/** Whether the seen free space along an exit ends within the node's
+	 * clearance + 0.6 m: a pocket of the node's disc, no branch. */
+	bool isSpur(uint32_t node, int exit) const;
 	/** The bearing near an exit of `node` along which the seen free space
 	 * goes on beyond twice its clearance plus 1 m (a corridor), away from
 	 * its other exits; nullopt if none. */
