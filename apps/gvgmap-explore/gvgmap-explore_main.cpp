@@ -36,7 +36,7 @@ int main(int argc, char** argv)
 	    "s", "seed", "random seed", false, 1, "N", cmd);
 	TCLAP::SwitchArg argNoCam("", "no-camera", "laser and odometry only", cmd);
 	TCLAP::ValueArg<double> argMaxTime(
-	    "", "max-time", "[s] simulated time limit", false, 3600, "S", cmd);
+	    "", "max-time", "[s] simulated time limit", false, 10000, "S", cmd);
 	TCLAP::ValueArg<std::string> argCfg(
 	    "c", "config", "ini file (config-ini/gvgmap-explore.ini)", false, "",
 	    "FILE.ini", cmd);
