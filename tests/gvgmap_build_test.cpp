@@ -108,6 +108,11 @@ TEST_F(SenaBuild, reportCountsAreConsistent)
 	EXPECT_GT(*us, 0.0);
 	EXPECT_LT(*us, 1e6);  // well under a second per scan
 	EXPECT_GT(*jsonNumber(s_report, "wall_time_s"), 0.0);
+	// The local GVG is recomputed after 0.1 m or 5 deg: measured on 205 of
+	// SENA's 225 scans.
+	const auto gvgFraction = jsonNumber(s_report, "local_gvg_fraction");
+	ASSERT_TRUE(gvgFraction);
+	EXPECT_NEAR(*gvgFraction, 205.0 / kSenaScans, 0.03);
 
 	const size_t nodes = reportCount("nodes");
 	EXPECT_GE(nodes, 2u);

@@ -266,6 +266,7 @@ TMapBuildResult CMapBuilderApp::run(
 			in.truth = it.truth;
 		builder.processScan(in);
 		laserUs.push_back(scanClock.Tac() * 1e6);
+		res.localGvgScans += sr.localGvgComputed ? 1 : 0;
 		openSpaces.insertScan(*scan, pose.asTPose());
 		haveScan = true;
 		odoAtLastScan = odo;
@@ -428,7 +429,9 @@ std::string reportToJson(const TMapBuildResult& r)
 	  << ",\n  \"heading_rejected\": " << r.headingRejected
 	  << ",\n  \"unexplored_exits\": " << r.graph.countUnexploredExits()
 	  << ",\n  \"laser_us_per_scan_median\": "
-	  << jsonNumber(r.laserUsPerScanMedian)
+	  << jsonNumber(r.laserUsPerScanMedian) << ",\n  \"local_gvg_fraction\": "
+	  << jsonNumber(
+	         r.scans ? static_cast<double>(r.localGvgScans) / r.scans : 0.0)
 	  << ",\n  \"wall_time_s\": " << jsonNumber(r.wallTimeS)
 	  << ",\n  \"warning_count\": " << r.warningCount << ",\n  \"warnings\": [";
 	for (size_t i = 0; i < r.warnings.size(); i++)

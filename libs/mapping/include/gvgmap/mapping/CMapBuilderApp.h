@@ -74,6 +74,7 @@ struct TMapBuildResult
 	bool partial = false;
 	std::string error;
 	double laserUsPerScanMedian = 0;  //!< front-end + GVG update [us]
+	size_t localGvgScans = 0;  //!< scans whose local GVG was computed
 	double wallTimeS = 0;
 	size_t revisits = 0, rejectedHypotheses = 0;
 	size_t icpAccepted = 0, icpRejected = 0;
