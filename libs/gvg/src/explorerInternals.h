@@ -18,13 +18,14 @@ namespace gvgmap::gvg::explorer_detail
 inline constexpr double kMinWallLength = 1.0;  // [m] shorter segments ignored
 inline constexpr double kMinWallWeight = 2.0;  // [m] of matched walls to trust
 inline const double kWallMatch = mrpt::DEG2RAD(4.0);
+// obstacle points kept while accessing
 inline constexpr size_t kAccessMemory = 3000;
-inline constexpr double kCreepSpeed =
-    0.1;  // [m/s] safe speed below: nearly blocked
+// [m/s] safe speed below: nearly blocked
+inline constexpr double kCreepSpeed = 0.1;
 inline constexpr double kStuckDistance = 1.5;  // [m] see checkProgress()
 inline constexpr double kStuckTime = 60;       // [s]
-inline constexpr int kPlanAttempts =
-    3;  // watchdogs in a row with no plan: stop
+// watchdogs in a row with no plan: stop
+inline constexpr int kPlanAttempts = 3;
 // Leaving a pocket of clutter, see checkProgress(): any free cell within
 // 4 m of the robot.
 inline constexpr TLeaveRule kLeavePocket{4.0, 0.0};
@@ -62,39 +63,38 @@ inline constexpr double kElsewhereFrom = 0.6;
 inline constexpr double kFrontierBeyond = 3.0;
 // An exit left at the end that points at a known node this well leads there.
 inline const double kNodeBeyondAngle = mrpt::DEG2RAD(15.0);
-inline constexpr double kNodeBeyondDetour =
-    1.5;  // path length / distance, at most
-inline const double kNodeBeyondWayAngle =
-    mrpt::DEG2RAD(30.0);  // with such a path
+// Or a way over the seen space, at most kNodeBeyondDetour times the
+// straight distance, to a node within kNodeBeyondWayAngle of the bearing.
+inline constexpr double kNodeBeyondDetour = 1.5;
+inline const double kNodeBeyondWayAngle = mrpt::DEG2RAD(30.0);
 // From an exit point (it may lie beside a table leg): any free cell near it.
 inline constexpr TLeaveRule kLeaveExit{0.5, 0.0};
-inline constexpr double kFrontierStep =
-    0.1;                                  // [m] samples along the exit's way
-inline constexpr int kRetryTrips = 3;     // see planToRetry()
-inline constexpr int kEdgeAmnesties = 3;  // edges given up, tried again
+// [m] samples along the exit's way
+inline constexpr double kFrontierStep = 0.1;
+inline constexpr int kRetryTrips = 3;         // see planToRetry()
+inline constexpr int kEdgeAmnesties = 3;      // edges given up, tried again
 inline constexpr size_t kTravelWindow = 200;  // path points searched ahead
 inline constexpr size_t kFrontierWindow = 50;
-inline const double kDropCone =
-    mrpt::DEG2RAD(60.0);  //
-                          // obstacle points kept while accessing
-inline constexpr double kRidgeTolerance =
-    0.25;  // [m] equidistance to two obstacles
+// corridorOf() looks for a corridor this far either side of the exit
+inline const double kDropCone = mrpt::DEG2RAD(60.0);
+// [m] equidistance to two obstacles
+inline constexpr double kRidgeTolerance = 0.25;
 // Rays checking that walls close a dead end: +-80 deg about the way on.
 inline constexpr int kEndSectors = 8;
 inline constexpr double kEndSectorStep = mrpt::DEG2RAD(10.0);
-inline constexpr double kOpenSpaceDistance =
-    1.5;  // [m] nearest obstacle farther
+// [m] nearest obstacle farther
+inline constexpr double kOpenSpaceDistance = 1.5;
 // A dead end this clear is a room's end seen from its door: looked around at
 // before it is recorded (see control()).
 inline constexpr double kLookClearance = 1.5;  // [m]
-inline constexpr double kLookedThrough =
-    1.0;  // [m] no dead end this near a pass
+// [m] no dead end this near a pass
+inline constexpr double kLookedThrough = 1.0;
 // [rad] a 180 deg laser has seen all round after half a turn and a bit; a
 // room's axis ends (axisJunction()) it sees only facing them: a full turn
 inline const double kLookTurn = M_PI + mrpt::DEG2RAD(20.0);
 inline const double kLookTurnAxis = 2 * M_PI;
-inline constexpr int kLookViews =
-    5;  // views of a dead end beyond: the GVG goes on
+// views of a dead end beyond: the GVG goes on
+inline constexpr int kLookViews = 5;
 // [m] beyond leave_distance: a dead end nearer is a corner of this one
 inline constexpr double kLookBeyond = 0.5;
 // A room's axis (see axisJunction()): its ends seen in this many views of
@@ -110,8 +110,8 @@ inline constexpr double kAxisFarEnd = 5.0;
 inline constexpr double kAxisSnap = 0.8;
 inline constexpr double kAxisWayOff = 0.6;   // [m] see axisJunction()
 inline constexpr double kAxisWayInto = 1.0;  // [m] idem
-inline constexpr double kAxisWayIn =
-    1.5;  // [m] the way in is taken this far out
+// [m] the way in is taken this far out
+inline constexpr double kAxisWayIn = 1.5;
 inline constexpr int kAxisViews = 3;
 inline const double kAxisAcross = mrpt::DEG2RAD(50.0);
 inline const double kWallSearch = mrpt::DEG2RAD(15.0);  // coarse search range
@@ -127,8 +127,8 @@ inline constexpr size_t kNotFound = static_cast<size_t>(-1);
 inline constexpr double kObstacleMemory = 2.0;
 inline constexpr double kObstacleCell = 0.03;
 inline constexpr double kNearReturn = 1.5;  // [m] from the sensor: kept
-inline constexpr double kSeenThroughMargin =
-    0.1;  // [m] see forgetSeenThrough()
+// [m] see forgetSeenThrough()
+inline constexpr double kSeenThroughMargin = 0.1;
 // Escape of a pinned robot (see step()).
 inline constexpr int kEscapeHeadings = 36;
 inline constexpr double kEscapeDistance = 0.2;  // [m] straight move
@@ -137,8 +137,8 @@ inline constexpr double kEscapeSpeed = 0.1;  // [m/s]
 inline constexpr double kEscapeTime = 8;     // [s] turn and move, at most
 inline constexpr double kEscapeWindow = 5;   // [s] after one: no other
 inline const double kEscapeAligned = mrpt::DEG2RAD(6.0);
-inline constexpr double kPathLost =
-    1.0;  // [m] from a known edge's path: left it
+// [m] from a known edge's path: left it
+inline constexpr double kPathLost = 1.0;
 inline constexpr double kPlannedArrival = 0.8;  // [m] see arriveAtPlannedNode()
 // [m] a robot given up by the watchdog this near the node it left plans
 // again from that node (its odometry wanders ~1 m among chairs).
