@@ -68,6 +68,12 @@ bool CGvgExplorer::seenElsewhere(
 	return false;
 }
 
+void CGvgExplorer::exitsChanged(TMeetPoint& n, bool deadEnd) const
+{
+	n.degree = static_cast<uint32_t>(n.exits.size());
+	n.type = nodeType(n, deadEnd, n.pose.phi, m_opts.open_space_clearance);
+}
+
 uint32_t CGvgExplorer::createNode(const TCandidate& c, const TPose2D& pose)
 {
 	TMeetPoint n;
@@ -106,8 +112,7 @@ int CGvgExplorer::drivenExit(uint32_t node, double bearing)
 	e.bearing = bearing;
 	e.explored = true;
 	n.exits.push_back(e);
-	n.degree = static_cast<uint32_t>(n.exits.size());
-	n.type = nodeType(n, false, n.pose.phi, m_opts.open_space_clearance);
+	exitsChanged(n, false);
 	if (logger)
 		logger(
 		    "node " + std::to_string(node) + ": new exit " +

@@ -448,10 +448,7 @@ void CGvgExplorer::dropSpurExits()
 						    " and another reach node " + std::to_string(m) +
 						    " the same way: a spur, dropped");
 					n.exits.erase(n.exits.begin() + spur);
-					n.degree = static_cast<uint32_t>(n.exits.size());
-					n.type = nodeType(
-					    n, n.type == laser::TMeetPointType::DeadEnd, n.pose.phi,
-					    m_opts.open_space_clearance);
+					exitsChanged(n, n.type == laser::TMeetPointType::DeadEnd);
 					changed = true;
 				}
 	}
@@ -517,10 +514,7 @@ void CGvgExplorer::stop()
 				    " left in seen space: dropped");
 			n.exits.erase(n.exits.begin() + k);
 		}
-		n.degree = static_cast<uint32_t>(n.exits.size());
-		n.type = nodeType(
-		    n, n.type == laser::TMeetPointType::DeadEnd, n.pose.phi,
-		    m_opts.open_space_clearance);
+		exitsChanged(n, n.type == laser::TMeetPointType::DeadEnd);
 	}
 	m_avoidExits.clear();
 }

@@ -244,6 +244,8 @@ private:
 	uint32_t addOrMatchNode(
 	    const TCandidate& c, const mrpt::math::TPose2D& pose, bool& isNew);
 	uint32_t createNode(const TCandidate& c, const mrpt::math::TPose2D& pose);
+	/** After exits were added or removed: the node's degree and type. */
+	void exitsChanged(TMeetPoint& n, bool deadEnd) const;
 	/** Whether the last local GVG shows a junction apart from `candidate`
 	 * and much nearer to the known `node`: then the candidate is not a
 	 * re-visit of it (a T junction 1 m from an offset-door pair). */
