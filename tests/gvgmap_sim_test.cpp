@@ -2,6 +2,7 @@
  * (stock MRPT classes and tools read it), seeds reproduce byte-identical
  * rawlogs, the ground truth matches the world, bad input is refused. */
 #include <gvgmap/sim/groundTruthGvg.h>
+#include <gvgmap/sim/worldLoader.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CObservationImage.h>
 #include <mrpt/obs/CObservationOdometry.h>
@@ -117,6 +118,18 @@ TEST(gvgmap_sim, recordsWhatStockMrptReadsAndTheTruth)
 			EXPECT_NEAR(m.position.y, 0.25, 0.02);
 		}
 	EXPECT_EQ(junctions, 1u);
+	// The world's walls and the true path, for gvgmap-eval's picture.
+	const auto scene =
+	    gvgmap::sim::readGroundTruthScene(dir + "/out/ground_truth.json");
+	const auto walls = gvgmap::sim::loadWorld(world("t_junction.yaml")).walls;
+	ASSERT_EQ(scene.walls.size(), walls.size());
+	for (size_t i = 0; i < walls.size(); i++)
+	{
+		EXPECT_NEAR(scene.walls[i].first.x, walls[i].a.x, 1e-9) << i;
+		EXPECT_NEAR(scene.walls[i].second.y, walls[i].b.y, 1e-9) << i;
+	}
+	ASSERT_EQ(scene.path.size(), scans);
+	EXPECT_NEAR(scene.path.back().y, 5.0, 0.2);
 
 	// The stock tool reads it too.
 	const auto info = runShell(

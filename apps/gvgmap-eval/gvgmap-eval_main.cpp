@@ -76,6 +76,11 @@ int main(int argc, char** argv)
 				r.referenceJunctions.push_back(m.position);
 			for (const auto& e : truth.edges)
 				r.referenceEdges.push_back(e.polyline);
+			// The world's walls and the true path, to see the map in it.
+			const auto scene =
+			    gvgmap::sim::readGroundTruthScene(argGt.getValue());
+			r.scanPoints = gvgmap::sim::sampleWalls(scene);
+			r.truthTrajectory = scene.path;
 			r.title =
 			    "gvgmap-eval: squares / thin lines = true meet-points / edges";
 		}

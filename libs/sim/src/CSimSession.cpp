@@ -295,7 +295,16 @@ void CSimSession::writeGroundTruth() const
 		    s << "  \"world\": {\"name\": " << jsonQuote(m_world.name)
 		      << ", \"file\": " << jsonQuote(m_world.source_file)
 		      << ", \"frame\": \"world (ROS map_server frame for grid "
-		         "worlds)\"},\n";
+		         "worlds)\",\n    \"walls\": [";
+		    // The obstacles the true GVG comes from, for pictures of it.
+		    for (size_t i = 0; i < m_world.walls.size(); i++)
+		    {
+			    const auto& w = m_world.walls[i];
+			    s << (i ? ", " : "") << "[" << jsonNumber(w.a.x) << ", "
+			      << jsonNumber(w.a.y) << ", " << jsonNumber(w.b.x) << ", "
+			      << jsonNumber(w.b.y) << "]";
+		    }
+		    s << "]},\n";
 		    s << "  \"rawlog\": " << jsonQuote(m_name + ".rawlog") << ",\n";
 		    s << "  \"seed\": " << m_opts.seed << ",\n";
 		    s << "  \"time_epoch\": " << jsonNumber(simulationEpoch()) << ",\n";

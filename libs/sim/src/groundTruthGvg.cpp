@@ -944,7 +944,9 @@ struct TJsonReader
 };
 }  // namespace
 
-TTrueGvg readGroundTruthGvg(const std::string& file)
+namespace
+{
+json parseObjectFile(const std::string& file)
 {
 	std::ifstream f(file);
 	if (!f)
@@ -958,9 +960,16 @@ TTrueGvg readGroundTruthGvg(const std::string& file)
 	{
 		throw std::runtime_error(file + ": not valid JSON: " + e.what());
 	}
-	const TJsonReader r{file};
 	if (!root.is_object())
-		r.fail("(top level)", "not an object");
+		TJsonReader{file}.fail("(top level)", "not an object");
+	return root;
+}
+}  // namespace
+
+TTrueGvg readGroundTruthGvg(const std::string& file)
+{
+	const json root = parseObjectFile(file);
+	const TJsonReader r{file};
 	const json& gv = r.member(root, "gvg", "");
 	TTrueGvg g;
 	const json& mps = r.array(gv, "meet_points", "gvg");
@@ -1019,6 +1028,57 @@ TTrueGvg readGroundTruthGvg(const std::string& file)
 			if (w.is_string())
 				g.warnings.push_back(w.get<std::string>());
 	return g;
+}
+
+TTruthScene readGroundTruthScene(const std::string& file)
+{
+	const json root = parseObjectFile(file);
+	const TJsonReader r{file};
+	TTruthScene scene;
+	if (root.contains("world") && root["world"].contains("walls"))
+	{
+		const json& ws = r.array(root["world"], "walls", "world");
+		for (size_t i = 0; i < ws.size(); i++)
+		{
+			const std::string p = "world.walls[" + std::to_string(i) + "]";
+			if (!ws[i].is_array() || ws[i].size() != 4)
+				r.fail(p, "not an [ax, ay, bx, by] wall");
+			scene.walls.emplace_back(
+			    TPoint2D(
+			        r.number(ws[i][0], p + "[0]"),
+			        r.number(ws[i][1], p + "[1]")),
+			    TPoint2D(
+			        r.number(ws[i][2], p + "[2]"),
+			        r.number(ws[i][3], p + "[3]")));
+		}
+	}
+	if (root.contains("poses"))
+	{
+		const json& ps = r.array(root, "poses", "");
+		for (size_t i = 0; i < ps.size(); i++)
+		{
+			const std::string p = "poses[" + std::to_string(i) + "]";
+			scene.path.emplace_back(
+			    r.number(ps[i], "x", p), r.number(ps[i], "y", p),
+			    r.number(ps[i], "yaw", p));
+		}
+	}
+	return scene;
+}
+
+std::vector<TPoint2D> sampleWalls(const TTruthScene& scene, double step)
+{
+	if (!(step > 0))
+		throw std::invalid_argument("sampleWalls: step must be > 0");
+	std::vector<TPoint2D> out;
+	for (const auto& [a, b] : scene.walls)
+	{
+		const double len = (b - a).norm();
+		const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+		for (int k = 0; k <= n; k++)
+			out.push_back(a + (b - a) * (static_cast<double>(k) / n));
+	}
+	return out;
 }
 
 }  // namespace gvgmap::sim

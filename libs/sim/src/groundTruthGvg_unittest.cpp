@@ -516,6 +516,51 @@ TEST(groundTruthGvg, jsonRoundTrip)
 	std::filesystem::remove(f);
 }
 
+TEST(groundTruthGvg, sceneWallsAndPath)
+{
+	const std::string f = writeTemp(
+	    "scene.json",
+	    "{\"world\": {\"name\": \"w\", \"walls\": [[0, 0, 1, 0], "
+	    "[2, 2, 2, 2.12]]}, \"poses\": [{\"t\": 0, \"x\": 1.5, \"y\": "
+	    "-2, \"yaw\": 0.25}], \"gvg\": {}}");
+	const auto s = readGroundTruthScene(f);
+	ASSERT_EQ(s.walls.size(), 2u);
+	EXPECT_DOUBLE_EQ(s.walls[1].second.y, 2.12);
+	ASSERT_EQ(s.path.size(), 1u);
+	EXPECT_DOUBLE_EQ(s.path[0].x, 1.5);
+	EXPECT_DOUBLE_EQ(s.path[0].phi, 0.25);
+	// 1 m at 0.05 m: 21 points, ends included; 0.12 m: 4 points (0.04 m).
+	const auto pts = sampleWalls(s, 0.05);
+	ASSERT_EQ(pts.size(), 21u + 4u);
+	EXPECT_DOUBLE_EQ(pts[20].x, 1.0);
+	EXPECT_NEAR(pts[22].y, 2.04, 1e-12);
+	EXPECT_DOUBLE_EQ(pts[24].y, 2.12);
+	EXPECT_THROW(sampleWalls(s, 0), std::invalid_argument);
+	std::filesystem::remove(f);
+
+	// Files without walls or poses (before 2026-12-22): an empty scene; a
+	// bad wall names the file and the key.
+	const std::string old = writeTemp("old.json", "{\"world\": {}}");
+	EXPECT_TRUE(readGroundTruthScene(old).walls.empty());
+	EXPECT_TRUE(readGroundTruthScene(old).path.empty());
+	std::filesystem::remove(old);
+	const std::string bad =
+	    writeTemp("badwall.json", "{\"world\": {\"walls\": [[0, 0, 1]]}}");
+	try
+	{
+		readGroundTruthScene(bad);
+		ADD_FAILURE() << "no error";
+	}
+	catch (const std::runtime_error& e)
+	{
+		EXPECT_NE(
+		    std::string(e.what()).find(bad + ": world.walls[0]"),
+		    std::string::npos)
+		    << e.what();
+	}
+	std::filesystem::remove(bad);
+}
+
 TEST(groundTruthGvg, jsonErrorsNameFileAndKey)
 {
 	const std::string noGvg = writeTemp("nogvg.json", "{\"world\": 1}");

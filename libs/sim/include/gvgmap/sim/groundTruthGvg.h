@@ -39,6 +39,7 @@
 #include <gvgmap/sim/TWorld.h>
 #include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/math/TPoint2D.h>
+#include <mrpt/math/TPose2D.h>
 
 #include <cstdint>
 #include <string>
@@ -127,5 +128,22 @@ std::string trueGvgToJson(const TTrueGvg& g);
  * \exception std::runtime_error "FILE: reason", the reason naming the
  * missing or bad key (e.g. "gvg.meet_points[2].x: missing"). */
 TTrueGvg readGroundTruthGvg(const std::string& groundTruthJsonFile);
+
+/** What a picture of a simulated run shows besides the GVG: the world's
+ * walls ("world.walls": [[ax, ay, bx, by], ...]) and the true robot path
+ * ("poses": [{"x", "y", "yaw", ...}, ...]) of a ground_truth.json. Either
+ * is empty when the file has none (walls: files written before 2026-12-22).
+ * \exception std::runtime_error "FILE: reason", as readGroundTruthGvg(). */
+struct TTruthScene
+{
+	std::vector<std::pair<mrpt::math::TPoint2D, mrpt::math::TPoint2D>> walls;
+	std::vector<mrpt::math::TPose2D> path;
+};
+TTruthScene readGroundTruthScene(const std::string& groundTruthJsonFile);
+
+/** Points every `step` metres along the walls (both ends included): the
+ * walls drawn as laser points. */
+std::vector<mrpt::math::TPoint2D> sampleWalls(
+    const TTruthScene& scene, double step = 0.05);
 
 }  // namespace gvgmap::sim
