@@ -107,8 +107,9 @@ TEST(gvgmap_sim, recordsWhatStockMrptReadsAndTheTruth)
 	EXPECT_GT(withLandmarks, images / 4);
 	// The truth: one degree-3 meet-point, at (0, 0.25) (equidistant to the
 	// south wall and the two corners of the branch).
+	gvgmap::sim::TTruthScene scene;
 	const auto truth =
-	    gvgmap::sim::readGroundTruthGvg(dir + "/out/ground_truth.json");
+	    gvgmap::sim::readGroundTruthGvg(dir + "/out/ground_truth.json", &scene);
 	size_t junctions = 0;
 	for (const auto& m : truth.meetPoints)
 		if (m.degree == 3)
@@ -119,8 +120,6 @@ TEST(gvgmap_sim, recordsWhatStockMrptReadsAndTheTruth)
 		}
 	EXPECT_EQ(junctions, 1u);
 	// The world's walls and the true path, for gvgmap-eval's picture.
-	const auto scene =
-	    gvgmap::sim::readGroundTruthScene(dir + "/out/ground_truth.json");
 	const auto walls = gvgmap::sim::loadWorld(world("t_junction.yaml")).walls;
 	ASSERT_EQ(scene.walls.size(), walls.size());
 	for (size_t i = 0; i < walls.size(); i++)

@@ -64,8 +64,9 @@ int main(int argc, char** argv)
 		std::string json;
 		if (argGt.isSet())
 		{
+			gvgmap::sim::TTruthScene scene;
 			const auto truth =
-			    gvgmap::sim::readGroundTruthGvg(argGt.getValue());
+			    gvgmap::sim::readGroundTruthGvg(argGt.getValue(), &scene);
 			gvgmap::sim::TTruthEvalOptions o;
 			o.radius = argRadius.isSet() ? argRadius.getValue() : 0.5;
 			if (!(o.radius >= 0))
@@ -77,8 +78,6 @@ int main(int argc, char** argv)
 			for (const auto& e : truth.edges)
 				r.referenceEdges.push_back(e.polyline);
 			// The world's walls and the true path, to see the map in it.
-			const auto scene =
-			    gvgmap::sim::readGroundTruthScene(argGt.getValue());
 			r.scanPoints = gvgmap::sim::sampleWalls(scene);
 			r.truthTrajectory = scene.path;
 			r.title =

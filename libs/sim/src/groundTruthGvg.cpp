@@ -966,10 +966,17 @@ json parseObjectFile(const std::string& file)
 }
 }  // namespace
 
-TTrueGvg readGroundTruthGvg(const std::string& file)
+namespace
+{
+TTruthScene sceneOf(const json& root, const TJsonReader& r);
+}  // namespace
+
+TTrueGvg readGroundTruthGvg(const std::string& file, TTruthScene* scene)
 {
 	const json root = parseObjectFile(file);
 	const TJsonReader r{file};
+	if (scene)
+		*scene = sceneOf(root, r);
 	const json& gv = r.member(root, "gvg", "");
 	TTrueGvg g;
 	const json& mps = r.array(gv, "meet_points", "gvg");
@@ -1030,10 +1037,10 @@ TTrueGvg readGroundTruthGvg(const std::string& file)
 	return g;
 }
 
-TTruthScene readGroundTruthScene(const std::string& file)
+namespace
 {
-	const json root = parseObjectFile(file);
-	const TJsonReader r{file};
+TTruthScene sceneOf(const json& root, const TJsonReader& r)
+{
 	TTruthScene scene;
 	if (root.contains("world") && root["world"].contains("walls"))
 	{
@@ -1065,6 +1072,7 @@ TTruthScene readGroundTruthScene(const std::string& file)
 	}
 	return scene;
 }
+}  // namespace
 
 std::vector<TPoint2D> sampleWalls(const TTruthScene& scene, double step)
 {

@@ -522,8 +522,10 @@ TEST(groundTruthGvg, sceneWallsAndPath)
 	    "scene.json",
 	    "{\"world\": {\"name\": \"w\", \"walls\": [[0, 0, 1, 0], "
 	    "[2, 2, 2, 2.12]]}, \"poses\": [{\"t\": 0, \"x\": 1.5, \"y\": "
-	    "-2, \"yaw\": 0.25}], \"gvg\": {}}");
-	const auto s = readGroundTruthScene(f);
+	    "-2, \"yaw\": 0.25}], \"gvg\": " +
+	        trueGvgToJson(TTrueGvg()) + "}");
+	TTruthScene s;
+	readGroundTruthGvg(f, &s);
 	ASSERT_EQ(s.walls.size(), 2u);
 	EXPECT_DOUBLE_EQ(s.walls[1].second.y, 2.12);
 	ASSERT_EQ(s.path.size(), 1u);
@@ -540,15 +542,19 @@ TEST(groundTruthGvg, sceneWallsAndPath)
 
 	// Files without walls or poses (before 2026-12-22): an empty scene; a
 	// bad wall names the file and the key.
-	const std::string old = writeTemp("old.json", "{\"world\": {}}");
-	EXPECT_TRUE(readGroundTruthScene(old).walls.empty());
-	EXPECT_TRUE(readGroundTruthScene(old).path.empty());
+	const std::string gvg = "\"gvg\": " + trueGvgToJson(TTrueGvg());
+	const std::string old =
+	    writeTemp("old.json", "{\"world\": {}, " + gvg + "}");
+	TTruthScene none;
+	readGroundTruthGvg(old, &none);
+	EXPECT_TRUE(none.walls.empty());
+	EXPECT_TRUE(none.path.empty());
 	std::filesystem::remove(old);
-	const std::string bad =
-	    writeTemp("badwall.json", "{\"world\": {\"walls\": [[0, 0, 1]]}}");
+	const std::string bad = writeTemp(
+	    "badwall.json", "{\"world\": {\"walls\": [[0, 0, 1]]}, " + gvg + "}");
 	try
 	{
-		readGroundTruthScene(bad);
+		readGroundTruthGvg(bad, &none);
 		ADD_FAILURE() << "no error";
 	}
 	catch (const std::runtime_error& e)

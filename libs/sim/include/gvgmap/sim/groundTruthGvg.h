@@ -123,23 +123,23 @@ std::string trueTypeForDegree(uint32_t degree);
  * (one JSON object; ground_truth.json holds it under the key "gvg"). */
 std::string trueGvgToJson(const TTrueGvg& g);
 
-/** Reads the "gvg" object of a ground_truth.json (as trueGvgToJson()
- * writes it). "free_point", "robot_radius" and "warnings" are optional.
- * \exception std::runtime_error "FILE: reason", the reason naming the
- * missing or bad key (e.g. "gvg.meet_points[2].x: missing"). */
-TTrueGvg readGroundTruthGvg(const std::string& groundTruthJsonFile);
-
 /** What a picture of a simulated run shows besides the GVG: the world's
  * walls ("world.walls": [[ax, ay, bx, by], ...]) and the true robot path
  * ("poses": [{"x", "y", "yaw", ...}, ...]) of a ground_truth.json. Either
- * is empty when the file has none (walls: files written before 2026-12-22).
- * \exception std::runtime_error "FILE: reason", as readGroundTruthGvg(). */
+ * is empty when the file has none (walls: files written before 2026-12-22). */
 struct TTruthScene
 {
 	std::vector<std::pair<mrpt::math::TPoint2D, mrpt::math::TPoint2D>> walls;
 	std::vector<mrpt::math::TPose2D> path;
 };
-TTruthScene readGroundTruthScene(const std::string& groundTruthJsonFile);
+
+/** Reads the "gvg" object of a ground_truth.json (as trueGvgToJson()
+ * writes it), and with `scene` its walls and true path, in one parse.
+ * "free_point", "robot_radius" and "warnings" are optional.
+ * \exception std::runtime_error "FILE: reason", the reason naming the
+ * missing or bad key (e.g. "gvg.meet_points[2].x: missing"). */
+TTrueGvg readGroundTruthGvg(
+    const std::string& groundTruthJsonFile, TTruthScene* scene = nullptr);
 
 /** Points every `step` metres along the walls (both ends included): the
  * walls drawn as laser points. */
