@@ -302,7 +302,8 @@ void CGvgExplorer::step(const TRobotScan& in, double& v, double& w)
 	if (m_blockedTime <= (creeping ? 3.0 : 1.0))
 		return;
 	m_blockedTime = 0;
-	if (m_mode != "frontier" && m_centreUntil < in.time - kCentreTime)
+	if (m_mode != "frontier" && m_mode != "way_back" &&
+	    m_centreUntil < in.time - kCentreTime)
 	{
 		// First steer onto the GVG's nearest point for kCentreTime; blocked
 		// again within kCentreTime of that, escape or turn round.
@@ -376,6 +377,11 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 	if (m_mode == "frontier")
 	{
 		frontierStep(pose, v, w);
+		return;
+	}
+	if (m_mode == "way_back")
+	{
+		wayBackStep(pose, v, w);
 		return;
 	}
 

@@ -18,46 +18,13 @@ using mrpt::math::TPose2D;
 using mrpt::math::wrapToPi;
 using namespace explorer_detail;
 
-namespace
-{
-struct TPathPursuit
-{
-	size_t nearest = 0;  //!< path point nearest to the robot
-	double distance = std::numeric_limits<double>::infinity();  //!< to it
-	size_t target = 0;  //!< the point `lookahead` beyond it
-	double ahead = 0;   //!< path length from nearest to target [m]
-};
-
-// Searched forwards from `from`, within `window` points (a path may pass
-// the same place twice).
-TPathPursuit pursuePath(
-    const std::vector<TPoint2D>& path, size_t from, size_t window,
-    const TPoint2D& here, double lookahead)
-{
-	TPathPursuit r;
-	r.nearest = from;
-	for (size_t i = from; i < path.size() && i < from + window; i++)
-		if ((path[i] - here).norm() < r.distance)
-		{
-			r.distance = (path[i] - here).norm();
-			r.nearest = i;
-		}
-	r.target = r.nearest;
-	while (r.target + 1 < path.size() && r.ahead < lookahead)
-	{
-		r.ahead += (path[r.target + 1] - path[r.target]).norm();
-		r.target++;
-	}
-	return r;
-}
-}  // namespace
-
 void CGvgExplorer::checkProgress(const TPose2D& pose)
 {
 	const TPoint2D here(pose.x, pose.y);
 	// A trip over the seen space has its own time limit; the first step
 	// starts the clock.
-	if (m_mode == "frontier" || m_path.size() <= 1)
+	const bool trip = m_mode == "frontier" || m_mode == "way_back";
+	if (trip || m_path.size() <= 1)
 		m_noveltyTime = m_time;
 	if (m_openSpaces.wallCells() >= m_noveltyWalls + kNoveltyCells)
 	{
@@ -72,8 +39,7 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 		m_progressTime = m_time;
 		return;
 	}
-	if (m_mode == "frontier" ||
-	    (!wandering && m_time - m_progressTime < kStuckTime))
+	if (trip || (!wandering && m_time - m_progressTime < kStuckTime))
 		return;
 	m_noveltyTime = m_time;
 	// Going round in a pocket of clutter, or blocked: what the robot was
@@ -104,6 +70,8 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 	// (other exits were left; no edge comes of this).
 	if (m_prevNode >= 0 && (here - m_lastNodePos).norm() < kReplanDistance)
 	{
+		if (startWayBack(pose))
+			return;
 		if (logger)
 			logger("by node " + std::to_string(m_prevNode) + ": planned again");
 		m_frontierTrip = true;
@@ -235,6 +203,29 @@ std::optional<double> CGvgExplorer::corridorOf(uint32_t node, int exit) const
 			return b;
 	}
 	return std::nullopt;
+}
+
+bool CGvgExplorer::drivenThrough(uint32_t node, int exit) const
+{
+	const auto b = corridorOf(node, exit);
+	if (!b)
+		return false;
+	// Every point of the corridor, from the exit circle to its far end,
+	// near where the robot drove.
+	const auto& n = m_graph.nodes[node];
+	const double far = 2 * n.clearance + kDropFreeRun;
+	for (double r = m_opts.exit_circle_radius; r <= far; r += kDrivenStep)
+	{
+		const TPoint2D p(
+		    n.pose.x + r * std::cos(*b), n.pose.y + r * std::sin(*b));
+		bool near = false;
+		for (const auto& q : m_path)
+			if ((near = std::hypot(q.x - p.x, q.y - p.y) < kDrivenNear))
+				break;
+		if (!near)
+			return false;
+	}
+	return true;
 }
 
 std::optional<double> CGvgExplorer::retryCorridor(uint32_t node, int exit) const
@@ -481,6 +472,24 @@ void CGvgExplorer::stop()
 				        static_cast<int>(mrpt::RAD2DEG(n.exits[k].bearing))) +
 				    " leads to node " + std::to_string(*to) +
 				    " in seen space: explored");
+		}
+	// An exit left whose corridor the robot drove through all the same
+	// (it came in from elsewhere, the junction seen 0.6 m off where it is:
+	// furniture seed 10): nothing is left to explore that way.
+	for (auto& n : m_graph.nodes)
+		for (size_t k = 0; k < n.exits.size(); k++)
+		{
+			const int exit = static_cast<int>(k);
+			if (n.exits[k].explored || frontierBeyond(n.id, exit) ||
+			    !drivenThrough(n.id, exit))
+				continue;
+			n.exits[k].explored = true;
+			if (logger)
+				logger(
+				    "node " + std::to_string(n.id) + ": exit " +
+				    std::to_string(
+				        static_cast<int>(mrpt::RAD2DEG(n.exits[k].bearing))) +
+				    " has its corridor driven through: explored");
 		}
 	// No frontier is left, and no exit left is reachable any more, over the
 	// graph or the seen space: the space beyond an exit given up (the robot

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -39,6 +40,8 @@ inline constexpr size_t kNoveltyCells = 30;
 inline constexpr double kAwayDistance = 1.0;
 inline constexpr int kFrontierReplans = 3;   // blocked frontier paths per trip
 inline constexpr double kDropFreeRun = 1.0;  // [m] see stop()
+inline constexpr double kDrivenNear = 1.0;   // [m] see drivenThrough()
+inline constexpr double kDrivenStep = 0.25;  // [m] idem
 inline constexpr double kSpurDepth = 0.6;    // [m] see isSpur()
 inline const double kSpurRayStep = mrpt::DEG2RAD(10.0);
 inline constexpr double kRetryInto = 1.5;      // [m] see startExitRetry()
@@ -277,5 +280,52 @@ inline bool hasNeighbourExit(const TMeetPoint& n, int k)
 inline double angleOf(const mrpt::math::TPoint2D& d)
 {
 	return std::atan2(d.y, d.x);
+}
+
+// The way back to the node left (see startWayBack()): from farther than
+// kWayBackFrom, over the trail since the robot was within kWayBackNear of
+// it (at most kWayBackPoses poses, the way at most kWayBackLength long),
+// pursued kWayBackLookahead ahead, within kWayBackTime plus its length at
+// kWayBackSpeed.
+inline constexpr double kWayBackFrom = 0.5;   // [m]
+inline constexpr double kWayBackNear = 0.4;   // [m]
+inline constexpr double kWayBackLink = 0.15;  // [m] see wayBackOverTrail()
+inline constexpr size_t kWayBackPoses = 12000;
+inline constexpr double kWayBackLength = 15;      // [m]
+inline constexpr double kWayBackLookahead = 0.3;  // [m]
+inline constexpr double kWayBackTime = 30;        // [s]
+inline constexpr double kWayBackSpeed = 0.05;     // [m/s]
+inline const double kWayBackAligned = mrpt::DEG2RAD(15.0);
+
+// Pure pursuit along a path (known edges, frontier trips, ways back).
+struct TPathPursuit
+{
+	size_t nearest = 0;  //!< path point nearest to the robot
+	double distance = std::numeric_limits<double>::infinity();  //!< to it
+	size_t target = 0;  //!< the point `lookahead` beyond it
+	double ahead = 0;   //!< path length from nearest to target [m]
+};
+
+// Searched forwards from `from`, within `window` points (a path may pass
+// the same place twice).
+inline TPathPursuit pursuePath(
+    const std::vector<mrpt::math::TPoint2D>& path, size_t from, size_t window,
+    const mrpt::math::TPoint2D& here, double lookahead)
+{
+	TPathPursuit r;
+	r.nearest = from;
+	for (size_t i = from; i < path.size() && i < from + window; i++)
+		if ((path[i] - here).norm() < r.distance)
+		{
+			r.distance = (path[i] - here).norm();
+			r.nearest = i;
+		}
+	r.target = r.nearest;
+	while (r.target + 1 < path.size() && r.ahead < lookahead)
+	{
+		r.ahead += (path[r.target + 1] - path[r.target]).norm();
+		r.target++;
+	}
+	return r;
 }
 }  // namespace gvgmap::gvg::explorer_detail

@@ -426,6 +426,9 @@ private:
 	 * goes on beyond twice its clearance plus 1 m (a corridor), away from
 	 * its other exits; nullopt if none. */
 	std::optional<double> corridorOf(uint32_t node, int exit) const;
+	/** Whether the robot drove (from anywhere) within 1 m of every point
+	 * of the corridor corridorOf() finds beyond an exit. */
+	bool drivenThrough(uint32_t node, int exit) const;
 	/** Whether unseen space (a frontier) lies along an exit's bearing, up
 	 * to twice the node's clearance + 3 m. */
 	bool frontierBeyond(uint32_t node, int exit) const;
@@ -461,6 +464,14 @@ private:
 	void frontierStep(const mrpt::math::TPose2D& pose, double& v, double& w);
 	/** `blocked`: given up because every path there was blocked. */
 	void endFrontierTravel(const mrpt::math::TPose2D& pose, bool blocked);
+	/** Stuck away from the node it left (in a pocket of clutter it drove
+	 * into): back there over its own trail (gvg/trail.h), then on from the
+	 * node. False when the trail leads nowhere near it. */
+	bool startWayBack(const mrpt::math::TPose2D& pose);
+	void wayBackStep(const mrpt::math::TPose2D& pose, double& v, double& w);
+	std::vector<mrpt::math::TPoint2D> m_wayBack;
+	size_t m_wayBackIndex = 0;
+	double m_wayBackEnd = 0;  //!< [s] the time it is given
 	mrpt::math::TPose2D m_odometry{0, 0, 0};
 };
 
