@@ -50,6 +50,7 @@ bool CGvgExplorer::startWayBack(const TPose2D& pose)
 	endLook();
 	m_wayBack = std::move(way);
 	m_wayBackIndex = 0;
+	m_wayBackMoved = m_time;
 	m_wayBackEnd = m_time + kWayBackTime + length / kWayBackSpeed;
 	m_mode = "way_back";
 	m_turning = false;
@@ -63,9 +64,12 @@ void CGvgExplorer::wayBackStep(const TPose2D& pose, double& v, double& w)
 	const TPoint2D here(pose.x, pose.y);
 	const auto at = pursuePath(
 	    m_wayBack, m_wayBackIndex, kTravelWindow, here, kWayBackLookahead);
+	if (at.nearest > m_wayBackIndex || m_wayBackIndex == 0)
+		m_wayBackMoved = m_time;
 	m_wayBackIndex = at.nearest;
+	const bool stalled = m_time - m_wayBackMoved > kWayBackStall;
 	const bool reached = (m_wayBack.back() - here).norm() < kWayBackNear;
-	if (reached || at.distance > kPathLost || m_time > m_wayBackEnd)
+	if (reached || stalled || at.distance > kPathLost || m_time > m_wayBackEnd)
 	{
 		// There, or off the way: on from the node as before (the watchdog
 		// gave up what it was doing).

@@ -295,6 +295,7 @@ inline constexpr double kWayBackLength = 15;      // [m]
 inline constexpr double kWayBackLookahead = 0.3;  // [m]
 inline constexpr double kWayBackTime = 30;        // [s]
 inline constexpr double kWayBackSpeed = 0.05;     // [m/s]
+inline constexpr double kWayBackStall = 30;  // [s] not getting on: given up
 inline const double kWayBackAligned = mrpt::DEG2RAD(15.0);
 
 // Pure pursuit along a path (known edges, frontier trips, ways back).

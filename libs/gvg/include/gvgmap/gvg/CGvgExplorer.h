@@ -471,7 +471,8 @@ private:
 	void wayBackStep(const mrpt::math::TPose2D& pose, double& v, double& w);
 	std::vector<mrpt::math::TPoint2D> m_wayBack;
 	size_t m_wayBackIndex = 0;
-	double m_wayBackEnd = 0;  //!< [s] the time it is given
+	double m_wayBackEnd = 0;    //!< [s] the time it is given
+	double m_wayBackMoved = 0;  //!< [s] last time it got on along it
 	mrpt::math::TPose2D m_odometry{0, 0, 0};
 };
 
