@@ -325,20 +325,24 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// planned again (it stopped at 0.76 coverage before). Seeds 1 and 4
 	// keep an exit they could not follow whose way leads over the seen
 	// space to a known node 3.4 m on (a chair leg on the straight line):
-	// explored. They end at 3990-5780 s.
+	// explored. Seed 5, with offset-door pairs split on a quarter of the
+	// views, was trapped among table legs with every path out blocked and
+	// stopped at 0.79 coverage, until a robot stuck on an edge drove back
+	// to the node it left over its own trail. They end at 4056-6189 s
+	// (8000 s: the default 10000 costs test time only when a run fails).
 	double furnitureCoverage = 0;
 	for (const std::string seed : {"1", "2", "3", "4", "5"})
 	{
 		const auto fu = explore(
 		    maps + "lab_intel_furnitures.png",
-		    {"--resolution", "0.05", "--max-time", "6000", "--seed", seed}, -1);
+		    {"--resolution", "0.05", "--max-time", "8000", "--seed", seed}, -1);
 		EXPECT_EQ(fu["collisions"].get<int>(), 0) << "seed " << seed;
 		EXPECT_TRUE(fu["complete"].get<bool>()) << "seed " << seed;
-		// measured: 1.000, 1.000, 1.000, 1.000, 0.985
+		// measured: 1.000, 0.999, 0.985, 0.990, 1.000
 		EXPECT_GT(fu["coverage"].get<double>(), 0.95) << "seed " << seed;
 		furnitureCoverage += fu["coverage"].get<double>() / 5;
 	}
-	EXPECT_GT(furnitureCoverage, 0.98);  // measured: 0.997
+	EXPECT_GT(furnitureCoverage, 0.98);  // measured: 0.995
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

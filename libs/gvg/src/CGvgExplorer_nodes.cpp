@@ -150,7 +150,8 @@ void CGvgExplorer::notePair(TCandidate& c, const TCandidate& v) const
 std::optional<std::pair<CGvgExplorer::TCandidate, CGvgExplorer::TCandidate>>
 CGvgExplorer::splitPair(const TCandidate& c, const TPose2D& pose) const
 {
-	if (c.deadEnd || c.pairViews < kPairViews || c.pairViews < c.singleViews)
+	if (c.deadEnd || c.pairViews < kPairViews ||
+	    kPairShare * c.pairViews < c.singleViews)
 		return std::nullopt;
 	const TPoint2D here(pose.x, pose.y);
 	const bool aNearer = (c.pairA - here).norm() <= (c.pairB - here).norm();

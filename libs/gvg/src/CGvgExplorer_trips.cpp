@@ -78,6 +78,10 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 		arriveFromMap(static_cast<uint32_t>(m_prevNode), pose);
 		return;
 	}
+	// Farther along (pinned among table legs on an edge): back to that
+	// node over the trail too, when it is near enough that way.
+	if (startWayBack(pose))
+		return;
 	if (startFrontierTravel(pose) || startExitRetry(pose) ||
 	    startExitReturn(pose))
 	{

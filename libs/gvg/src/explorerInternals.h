@@ -50,10 +50,13 @@ inline constexpr double kRetryMaxPath = 15.0;  // [m] idem
 inline constexpr double kSameExitAngle = 0.6;
 // Offset doors (see TCandidate::pairViews): the two T junctions are 0.4 m
 // apart at least (the truth makes those within 0.3 m one); a pair needs
-// this many fresh near views, at least as many as those showing one
-// junction (Freiburg 079's second pair shows in about half of them).
+// kPairViews fresh near views, and one for every kPairShare showing one
+// junction: from most viewpoints one door's branch is out of sight
+// (Freiburg 079's pairs at x = 17.7 and 24.2-24.8 show in a quarter to a
+// half of them; needing half kept them one node on seeds 5, 9 and 10).
 inline constexpr double kPairMinSeparation = 0.4;
 inline constexpr int kPairViews = 2;
+inline constexpr int kPairShare = 3;
 // See m_blockedFrontiers: forgotten within this of where given up [m], and
 // for good after this many give-ups.
 inline constexpr double kBlockedFrom = 3.0;
