@@ -459,33 +459,22 @@ void CGvgExplorer::stop()
 	// An exit left (given up, or at a node the planner can no longer
 	// reach) that leads straight to a known node through seen space (two
 	// nodes of one open space, the GVG between them never driven): a
-	// branch, and nothing unseen beyond it.
-	for (auto& n : m_graph.nodes)
-		for (size_t k = 0; k < n.exits.size(); k++)
-		{
-			if (n.exits[k].explored)
-				continue;
-			const auto to = nodeBeyond(n.id, static_cast<int>(k));
-			if (!to)
-				continue;
-			n.exits[k].explored = true;
-			if (logger)
-				logger(
-				    "node " + std::to_string(n.id) + ": exit " +
-				    std::to_string(
-				        static_cast<int>(mrpt::RAD2DEG(n.exits[k].bearing))) +
-				    " leads to node " + std::to_string(*to) +
-				    " in seen space: explored");
-		}
-	// An exit left whose corridor the robot drove through all the same
-	// (it came in from elsewhere, the junction seen 0.6 m off where it is:
-	// furniture seed 10): nothing is left to explore that way.
+	// branch, and nothing unseen beyond it. Or one whose corridor the robot
+	// drove through all the same (it came in from elsewhere, the junction
+	// seen 0.6 m off where it is: furniture seed 10): nothing is left to
+	// explore that way.
 	for (auto& n : m_graph.nodes)
 		for (size_t k = 0; k < n.exits.size(); k++)
 		{
 			const int exit = static_cast<int>(k);
-			if (n.exits[k].explored || frontierBeyond(n.id, exit) ||
-			    !drivenThrough(n.id, exit))
+			if (n.exits[k].explored)
+				continue;
+			std::string why;
+			if (const auto to = nodeBeyond(n.id, exit))
+				why = "leads to node " + std::to_string(*to) + " in seen space";
+			else if (!frontierBeyond(n.id, exit) && drivenThrough(n.id, exit))
+				why = "has its corridor driven through";
+			else
 				continue;
 			n.exits[k].explored = true;
 			if (logger)
@@ -493,7 +482,7 @@ void CGvgExplorer::stop()
 				    "node " + std::to_string(n.id) + ": exit " +
 				    std::to_string(
 				        static_cast<int>(mrpt::RAD2DEG(n.exits[k].bearing))) +
-				    " has its corridor driven through: explored");
+				    " " + why + ": explored");
 		}
 	// No frontier is left, and no exit left is reachable any more, over the
 	// graph or the seen space: the space beyond an exit given up (the robot
