@@ -66,22 +66,20 @@ void CGvgExplorer::checkProgress(const TPose2D& pose)
 	m_travelPath.clear();
 	m_progressPos = here;
 	m_progressTime = m_time;
+	// Away from the node it left (in a pocket it drove into, or pinned
+	// among table legs on an edge): back there over its own trail first.
+	if (startWayBack(pose))
+		return;
 	// Still by the node it left: plan again from there, over the graph
 	// (other exits were left; no edge comes of this).
 	if (m_prevNode >= 0 && (here - m_lastNodePos).norm() < kReplanDistance)
 	{
-		if (startWayBack(pose))
-			return;
 		if (logger)
 			logger("by node " + std::to_string(m_prevNode) + ": planned again");
 		m_frontierTrip = true;
 		arriveFromMap(static_cast<uint32_t>(m_prevNode), pose);
 		return;
 	}
-	// Farther along (pinned among table legs on an edge): back to that
-	// node over the trail too, when it is near enough that way.
-	if (startWayBack(pose))
-		return;
 	if (startFrontierTravel(pose) || startExitRetry(pose) ||
 	    startExitReturn(pose))
 	{

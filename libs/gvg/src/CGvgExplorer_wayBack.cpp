@@ -64,6 +64,9 @@ void CGvgExplorer::wayBackStep(const TPose2D& pose, double& v, double& w)
 	const TPoint2D here(pose.x, pose.y);
 	const auto at = pursuePath(
 	    m_wayBack, m_wayBackIndex, kTravelWindow, here, kWayBackLookahead);
+	// Stalled: 30 s without getting on, once it has set off (until then
+	// only the time the way is given counts: counting from the start too
+	// left furniture seed 11 incomplete, 29 of 30 runs complete).
 	if (at.nearest > m_wayBackIndex || m_wayBackIndex == 0)
 		m_wayBackMoved = m_time;
 	m_wayBackIndex = at.nearest;
