@@ -223,10 +223,12 @@ TEST(gvgmap_explore, realBuildingMaps)
 		fr += f["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
 	EXPECT_GE(fp, 0.95);  // measured: 1.00
-	EXPECT_GE(fr, 0.88);  // measured: 0.94
+	EXPECT_GE(fr, 0.94);  // measured: 0.97 (0.94 before the seen junctions)
 	EXPECT_EQ(westEndJunctions, 0);
-	// of 15; measured: 14 within 0.08-0.39 m (seed 2 misses the T at 16.03)
-	EXPECT_GE(pairJunctions, 13);
+	// of 15; measured: 15 (seed 2 missed the T at 16.03, taken for the pair's
+	// node 1.2 m away, before the junctions seen but not recorded were
+	// added at the end)
+	EXPECT_GE(pairJunctions, 14);
 	{
 		// Seed 5 ends in a room whose door leaves less clearance in the
 		// seen-space grid than the robot had coming in: it must still plan
@@ -258,7 +260,8 @@ TEST(gvgmap_explore, realBuildingMaps)
 
 	// Intel: the mean of three seeds (single runs swing with the start).
 	double p = 0, r = 0, corridorRecall = 0;
-	int complete = 0, roomJunctions = 0, offCentreJunctions = 0;
+	int complete = 0, roomJunctions = 0, offCentreJunctions = 0,
+	    closeJunctions = 0;
 	for (const std::string seed : {"1", "2", "3"})
 	{
 		std::string out;
@@ -279,6 +282,14 @@ TEST(gvgmap_explore, realBuildingMaps)
 		// the way in meet the axis (it was missed on every seed before).
 		for (const auto& [tx, ty] : {std::pair{33.93, 9.18}, {11.10, 32.60}})
 			offCentreJunctions += nearestJunction(map, tx, ty) < 0.5 ? 1 : 0;
+		// Two pairs of junctions 0.6 and 1.2 m apart, one node each before
+		// the junctions seen but not recorded were added at the end.
+		for (const auto& [tx, ty] :
+		     {std::pair{28.18, 28.80},
+		      {29.10, 28.05},
+		      {14.08, 10.18},
+		      {13.76, 9.68}})
+			closeJunctions += nearestJunction(map, tx, ty) < 0.5 ? 1 : 0;
 		EXPECT_EQ(in["collisions"].get<int>(), 0) << "seed " << seed;
 		complete += in["complete"].get<bool>() ? 1 : 0;
 		EXPECT_GT(in["coverage"].get<double>(), 0.95) << "seed " << seed;
@@ -291,10 +302,11 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	EXPECT_GE(p, 0.88);  // measured: 0.92
-	EXPECT_GE(r, 0.68);  // measured: 0.75
+	EXPECT_GE(p, 0.88);  // measured: 0.94
+	EXPECT_GE(r, 0.80);  // measured: 0.87 (0.75 before the seen junctions)
 	// The true junctions outside halls and rooms' open spaces
-	EXPECT_GE(corridorRecall, 0.76);   // measured: 0.84
+	EXPECT_GE(corridorRecall, 0.88);   // measured: 0.94 (0.84 before)
+	EXPECT_GE(closeJunctions, 8);      // of 12; measured: 10 (5 before)
 	EXPECT_GE(offCentreJunctions, 3);  // of 6; measured: 5 (0.02-0.47 m)
 	// Of the 9 room junctions, within 0.5 m: measured 9.
 	EXPECT_GE(roomJunctions, 7);

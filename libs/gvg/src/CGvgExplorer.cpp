@@ -61,6 +61,7 @@ void TExplorerOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(recompute_rotation_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(near_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(exit_circle_radius, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(seen_junction_views, int, c, s);
 	ASSERT_GT_(max_v, 0.0);
 	ASSERT_GT_(max_w, 0.0);
 	ASSERT_GT_(lookahead, 0.0);
@@ -113,6 +114,9 @@ void TExplorerOptions::saveToConfigFile(
 	    "[m] a meet-point must be seen this near before arrival");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    exit_circle_radius, "[m] circle whose GVG crossings are the exits");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    seen_junction_views,
+	    "views making a junction seen beside a recorded one a node (0: off)");
 }
 
 void steerTowards(
@@ -399,6 +403,7 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		const auto seg = laser::segmentScan(m_scan, m_opts.segmentation);
 		m_gvg = computeLocalGvg(m_scan, seg, m_opts.localGvg);
 		m_gvgPose = pose;
+		recordSightings(pose);
 		m_walls.clear();
 		for (const auto& sg : seg.segments)
 		{

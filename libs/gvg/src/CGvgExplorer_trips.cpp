@@ -516,6 +516,7 @@ void CGvgExplorer::stop()
 		}
 		exitsChanged(n, n.type == laser::TMeetPointType::DeadEnd);
 	}
+	addSeenJunctions();
 	m_avoidExits.clear();
 }
 

@@ -64,6 +64,8 @@ inline constexpr int kBlockedTries = 2;
 // [m] a known node this far from a candidate or farther is another one if
 // the local GVG shows a junction nearer to it (seenElsewhere())
 inline constexpr double kElsewhereFrom = 0.6;
+// [m] Voronoi vertices this near the robot are kept for addSeenJunctions()
+inline constexpr double kSightingRange = 2.5;
 // [m] beyond twice its node's clearance: frontiers this near an exit's
 // way keep it (see frontierBeyond()).
 inline constexpr double kFrontierBeyond = 3.0;

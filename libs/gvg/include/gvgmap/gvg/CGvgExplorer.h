@@ -25,6 +25,7 @@
 #include <gvgmap/gvg/layout.h>
 #include <gvgmap/gvg/localGvg.h>
 #include <gvgmap/gvg/openSpaces.h>
+#include <gvgmap/gvg/seenJunctions.h>
 #include <gvgmap/laser/CScanMatcher.h>
 #include <gvgmap/laser/CWallHeading.h>
 #include <gvgmap/laser/scanFilter.h>
@@ -98,6 +99,11 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	/** [m] radius of the circle whose crossings by the local GVG give the
 	 * exits of a meet-point (1.0) */
 	double exit_circle_radius = 1.0;
+	/** At the end of a run, a junction of the local GVG seen at least this
+	 * often (within 2.5 m) but not recorded, 0.5-1.4 m from a recorded one
+	 * and seen half as often as it, becomes a node (the second of two
+	 * junctions that close, taken for the first); 0: off (5) */
+	int seen_junction_views = 5;
 
 	TExplorerOptions();
 	void loadFromConfigFile(
@@ -467,6 +473,15 @@ private:
 	/** Stuck away from the node it left (in a pocket of clutter it drove
 	 * into): back there over its own trail (gvg/trail.h), then on from the
 	 * node. False when the trail leads nowhere near it. */
+	/** The Voronoi vertices of fresh local GVGs within kSightingRange of
+	 * the robot, over the whole run (see addSeenJunctions()). */
+	std::vector<TJunctionSighting> m_sightings;
+	void recordSightings(const mrpt::math::TPose2D& pose);
+	/** At the end: the junctions seen often beside a recorded one but
+	 * never recorded (see seen_junction_views), each inserted as a node
+	 * into the edge through the recorded one's exit towards it; bends seen
+	 * as junctions get their third branch back. */
+	void addSeenJunctions();
 	bool startWayBack(const mrpt::math::TPose2D& pose);
 	void wayBackStep(const mrpt::math::TPose2D& pose, double& v, double& w);
 	std::vector<mrpt::math::TPoint2D> m_wayBack;

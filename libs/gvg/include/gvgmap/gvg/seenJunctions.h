@@ -1,0 +1,120 @@
+/* gvgmap: junctions the robot saw but did not record. Every local GVG
+ * shows the Voronoi vertices around the robot; gathered over a run, those
+ * seen again and again at one place, with the branches most views agree
+ * on, are junctions, whether or not the robot stopped on them: two
+ * junctions 0.5-1.5 m apart are one node on most runs (the second is
+ * taken for the first). CGvgExplorer and CGvgBuilder keep the sightings
+ * and add such junctions to their graph at the end (addSeenJunctions()). */
+#pragma once
+
+#include <gvgmap/gvg/TGvgGraph.h>
+#include <gvgmap/gvg/localGvg.h>
+#include <mrpt/core/bits_math.h>
+#include <mrpt/math/TPoint2D.h>
+#include <mrpt/math/TPose2D.h>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace gvgmap::gvg
+{
+/** A Voronoi vertex of degree >= 3 of one local GVG (odometry frame), with
+ * the bearings of the branches leaving it (empty when it was merged with
+ * two or more others and whose branch is whose is unknown). */
+struct TJunctionSighting
+{
+	mrpt::math::TPoint2D at;
+	std::vector<double> branches;  //!< [rad], odometry frame
+	double clearance = 0;          //!< [m]
+	double time = 0;               //!< [s]
+};
+
+/** Appends the vertices of degree >= 3 of `gvg` (robot frame, the robot at
+ * `robot`) within `range` [m] of the robot: one merged pair's two vertices
+ * each with the branches nearer to it (splitOffsetPair()), three or more
+ * merged ones without branches. */
+void addSightings(
+    std::vector<TJunctionSighting>& out, const TLocalGvg& gvg,
+    const mrpt::math::TPose2D& robot, double range, double time);
+
+/** Sightings of one place: each joined the group whose mean was within
+ * `radius` (the nearest), or started one. */
+struct TSightingGroup
+{
+	mrpt::math::TPoint2D mean{0, 0};
+	std::vector<size_t> views;  //!< indices of the sightings
+};
+
+/** The groups of `sightings`, in their order (each joins the nearest group
+ * whose mean is within `radius`, else starts a new one), largest first. */
+std::vector<TSightingGroup> groupSightings(
+    const std::vector<TJunctionSighting>& sightings, double radius);
+
+/** The branches of the junction seen in `views`: the bearings (within
+ * `angle` of each other, averaged) on which at least `share` of the views
+ * that have branches agree. nullopt when fewer than `minVoters` views have
+ * branches, or when they agree on fewer than 3 or more than 4 (five or
+ * more: the views do not show one junction). */
+std::optional<std::vector<double>> voteBranches(
+    const std::vector<TJunctionSighting>& sightings,
+    const std::vector<size_t>& views, int minVoters, double share,
+    double angle);
+
+/** Inserts the junction `p` (its pose and exits set; exits[back] leads to
+ * node `near`, exits[on], if >= 0, goes on the way node near's `exit` went)
+ * into the edge leaving `near` through `exit`: that edge now ends at p (its
+ * relative pose and polyline moved to p's frame, its length shortened by
+ * the gap) and a new edge joins near's `exit` to p's `back`. Returns p's
+ * id. */
+uint32_t insertJunction(
+    TGvgGraph& g, uint32_t near, int exit, TMeetPoint p, int back, int on);
+
+struct TSeenJunctionParams
+{
+	/** Views a group needs, and views with branches (5; 0: off) */
+	int views = 5;
+	double cluster = 0.3;      //!< [m] sightings of one place
+	double minDistance = 0.5;  //!< [m] from the nearest recorded node
+	double maxDistance = 1.5;  //!< [m] idem (the re-visit gate + cluster)
+	/** Views it needs, as a share of the nearest node's own (its group) */
+	double share = 0.5;
+	double branchShare = 0.4;  //!< of the views with branches
+	double branchAngle = mrpt::DEG2RAD(30.0);
+	/** A branch and an exit this near in bearing are the same way */
+	double linkAngle = mrpt::DEG2RAD(45.0);
+	/** [m] where the edge split goes on, beyond the new junction */
+	double linkBeyond = 1.0;
+	bool restoreBends = true;  //!< bends seen as junctions get a branch
+};
+
+/** Whether branch `exit` of node `node` of `g` (its other exits set) can be
+ * marked explored: e.g. no unseen space lies along it. */
+using TBranchCheck =
+    std::function<bool(const TGvgGraph& g, uint32_t node, int exit)>;
+
+struct TSeenJunctionChanges
+{
+	std::vector<uint32_t> added;  //!< new nodes
+	std::vector<uint32_t> bends;  //!< bends that became junctions
+};
+
+/** At the end of a run:
+ *  - each bend (a node of two exits) whose own group (the largest within
+ *    minDistance) shows three branches, two of them its exits, gets the
+ *    third (explored) if `bendCheck` allows it;
+ *  - each group of `views` views or more, minDistance to maxDistance from
+ *    the nearest node, a junction, with `share` of that node's own views
+ *    and 3 or 4 branches, one back to it (linkAngle), that node's exit
+ *    towards it, and one along which the edge through that exit goes on
+ *    (linkBeyond beyond the group), becomes a node inserted into that edge
+ *    (insertJunction()) if `newCheck` allows each of its other branches.
+ * `retype` sets a node's degree and type from its exits. */
+TSeenJunctionChanges addSeenJunctions(
+    TGvgGraph& g, const std::vector<TJunctionSighting>& sightings,
+    const TSeenJunctionParams& params, const TBranchCheck& newCheck,
+    const TBranchCheck& bendCheck,
+    const std::function<void(TMeetPoint&)>& retype);
+
+}  // namespace gvgmap::gvg

@@ -1,0 +1,404 @@
+#include <gvgmap/gvg/explorationPlanning.h>
+#include <gvgmap/gvg/seenJunctions.h>
+#include <mrpt/core/bits_math.h>
+#include <mrpt/core/exceptions.h>
+#include <mrpt/math/wrap2pi.h>
+#include <mrpt/poses/CPose2D.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace gvgmap::gvg
+{
+using mrpt::math::TPoint2D;
+using mrpt::math::TPose2D;
+using mrpt::math::wrapToPi;
+using mrpt::poses::CPose2D;
+
+void addSightings(
+    std::vector<TJunctionSighting>& out, const TLocalGvg& gvg,
+    const TPose2D& robot, double range, double time)
+{
+	const double c = std::cos(robot.phi), s = std::sin(robot.phi);
+	auto add = [&](const TPoint2D& p, const std::vector<double>& branches,
+	               double clearance)
+	{
+		if (p.norm() > range)
+			return;
+		TJunctionSighting v;
+		v.at = {robot.x + c * p.x - s * p.y, robot.y + s * p.x + c * p.y};
+		for (double b : branches)
+			v.branches.push_back(wrapToPi(b + robot.phi));
+		v.clearance = clearance;
+		v.time = time;
+		out.push_back(std::move(v));
+	};
+	for (const auto& mp : gvg.meetPoints)
+	{
+		if (mp.vertices.size() == 2)
+			for (const auto& half : splitOffsetPair(mp))
+				add(half.position, half.exitBearings, mp.clearance);
+		else if (mp.vertices.size() == 1)
+			add(mp.vertices[0], mp.exitBearings, mp.clearance);
+		else  // merged from three or more: whose branch is whose is unknown
+			for (const auto& q : mp.vertices)
+				add(q, {}, mp.clearance);
+	}
+}
+
+std::vector<TSightingGroup> groupSightings(
+    const std::vector<TJunctionSighting>& sightings, double radius)
+{
+	ASSERT_GT_(radius, 0.0);
+	struct TSum
+	{
+		TPoint2D sum{0, 0};
+		std::vector<size_t> views;
+		TPoint2D mean() const { return sum * (1.0 / views.size()); }
+	};
+	std::vector<TSum> groups;
+	// Groups by the cell of their first member; a mean stays within a few
+	// cells of it.
+	std::unordered_map<int64_t, std::vector<size_t>> byCell;
+	auto cell = [&](double v)
+	{ return static_cast<int64_t>(std::floor(v / radius)); };
+	auto key = [](int64_t i, int64_t j) { return i * 1000003 + j; };
+	for (size_t i = 0; i < sightings.size(); i++)
+	{
+		const TPoint2D& p = sightings[i].at;
+		const int64_t ci = cell(p.x), cj = cell(p.y);
+		int best = -1;
+		double bestD = radius;
+		for (int64_t di = -2; di <= 2; di++)
+			for (int64_t dj = -2; dj <= 2; dj++)
+			{
+				const auto it = byCell.find(key(ci + di, cj + dj));
+				if (it == byCell.end())
+					continue;
+				for (size_t g : it->second)
+					if (const double d = (groups[g].mean() - p).norm();
+					    d < bestD)
+					{
+						bestD = d;
+						best = static_cast<int>(g);
+					}
+			}
+		if (best < 0)
+		{
+			best = static_cast<int>(groups.size());
+			groups.emplace_back();
+			byCell[key(ci, cj)].push_back(groups.size() - 1);
+		}
+		groups[best].sum = groups[best].sum + p;
+		groups[best].views.push_back(i);
+	}
+	std::vector<TSightingGroup> out;
+	for (const auto& g : groups)
+		out.push_back({g.mean(), g.views});
+	std::stable_sort(
+	    out.begin(), out.end(),
+	    [](const auto& a, const auto& b)
+	    { return a.views.size() > b.views.size(); });
+	return out;
+}
+
+std::optional<std::vector<double>> voteBranches(
+    const std::vector<TJunctionSighting>& sightings,
+    const std::vector<size_t>& views, int minVoters, double share, double angle)
+{
+	std::vector<std::pair<double, int>> votes;  // bearing, views
+	int voters = 0;
+	for (size_t i : views)
+	{
+		const auto& v = sightings.at(i);
+		if (v.branches.empty())
+			continue;
+		voters++;
+		for (double b : v.branches)
+		{
+			auto it = std::find_if(
+			    votes.begin(), votes.end(),
+			    [&](const auto& q)
+			    { return std::abs(wrapToPi(q.first - b)) < angle; });
+			if (it == votes.end())
+				votes.emplace_back(b, 1);
+			else
+			{
+				it->second++;  // and the running mean of the bearing
+				it->first =
+				    wrapToPi(it->first + wrapToPi(b - it->first) / it->second);
+			}
+		}
+	}
+	std::vector<double> branches;
+	for (const auto& [b, n] : votes)
+		if (n >= share * voters)
+			branches.push_back(b);
+	if (voters < minVoters || branches.size() < 3 || branches.size() > 4)
+		return std::nullopt;
+	return branches;
+}
+
+uint32_t insertJunction(
+    TGvgGraph& g, uint32_t near, int exit, TMeetPoint p, int back, int on)
+{
+	ASSERT_LT_(near, g.nodes.size());
+	ASSERT_(exit >= 0 && exit < static_cast<int>(g.nodes[near].exits.size()));
+	ASSERT_(back >= 0 && back < static_cast<int>(p.exits.size()));
+	ASSERT_(on < static_cast<int>(p.exits.size()) && on != back);
+	p.id = static_cast<uint32_t>(g.nodes.size());
+	g.nodes.push_back(p);
+	const CPose2D nearPose(g.nodes[near].pose), newPose(p.pose);
+	const CPose2D newInNear = newPose - nearPose;
+	const double gap = std::hypot(newInNear.x(), newInNear.y());
+	const int edge = g.nodes[near].exits[exit].edge;
+	if (edge >= 0 && on >= 0)
+	{
+		auto& e = g.edges.at(edge);
+		if (e.from == near)
+		{
+			// Measured from near: now from p, in p's frame.
+			e.from = p.id;
+			e.relPose.mean = (CPose2D() - newInNear) + CPose2D(e.relPose.mean);
+			for (auto& q : e.polyline)
+			{
+				double wx, wy, lx, ly;
+				nearPose.composePoint(q.x, q.y, wx, wy);
+				newPose.inverseComposePoint(wx, wy, lx, ly);
+				q = TPoint2D(lx, ly);
+			}
+		}
+		else
+		{
+			e.to = p.id;
+			e.relPose.mean = CPose2D(e.relPose.mean) + newInNear;
+		}
+		e.length = std::max(e.length - gap, 0.0);
+		g.nodes[p.id].exits[on].edge = edge;
+	}
+	TGvgEdge link;
+	link.id = static_cast<uint32_t>(g.edges.size());
+	link.from = near;
+	link.to = p.id;
+	link.length = gap;
+	link.polyline = {{0, 0}, TPoint2D(newInNear.x(), newInNear.y())};
+	// Both ends seen in the same views: as certain as a node's position.
+	link.relPose.mean = newInNear;
+	link.relPose.cov.setZero();
+	link.relPose.cov(0, 0) = link.relPose.cov(1, 1) = 0.05 * 0.05;
+	link.relPose.cov(2, 2) = mrpt::DEG2RAD(0.5) * mrpt::DEG2RAD(0.5);
+	g.edges.push_back(link);
+	auto& b = g.nodes[p.id].exits[back];
+	b.edge = static_cast<int32_t>(link.id);
+	b.explored = true;
+	auto& k = g.nodes[near].exits[exit];
+	k.edge = static_cast<int32_t>(link.id);
+	k.explored = true;
+	return p.id;
+}
+
+namespace
+{
+double off(double a, double b)
+{
+	return std::abs(wrapToPi(a - b));
+}
+double bearingTo(const TPoint2D& from, const TPoint2D& to)
+{
+	return std::atan2(to.y - from.y, to.x - from.x);
+}
+
+// A bend seen as a junction in `views`: its third branch, if the check
+// allows it.
+bool restoreBend(
+    TGvgGraph& g, uint32_t node, const std::vector<TJunctionSighting>& s,
+    const std::vector<size_t>& views, const TSeenJunctionParams& p,
+    const TBranchCheck& check, const std::function<void(TMeetPoint&)>& retype)
+{
+	const auto branches =
+	    voteBranches(s, views, p.views, p.branchShare, p.branchAngle);
+	if (!branches || branches->size() != 3)
+		return false;
+	std::vector<double> more;  // the two exits among them, and one more
+	for (double b : *branches)
+	{
+		bool known = false;
+		for (const auto& e : g.nodes[node].exits)
+			known |= off(e.bearing, b) <= p.linkAngle;
+		if (!known)
+			more.push_back(b);
+	}
+	if (more.size() != 1)
+		return false;
+	TExit e;
+	e.bearing = more[0];
+	e.explored = true;
+	g.nodes[node].exits.push_back(e);
+	if (check &&
+	    !check(g, node, static_cast<int>(g.nodes[node].exits.size()) - 1))
+	{
+		g.nodes[node].exits.pop_back();
+		return false;
+	}
+	retype(g.nodes[node]);
+	return true;
+}
+
+// The junction seen in `views` at `at` beside node `near` (see
+// addSeenJunctions()); its id, or nullopt when its branches do not fit.
+std::optional<uint32_t> addJunction(
+    TGvgGraph& g, uint32_t near, const TPoint2D& at,
+    const std::vector<TJunctionSighting>& s, const std::vector<size_t>& views,
+    const TSeenJunctionParams& p, const TBranchCheck& check,
+    const std::function<void(TMeetPoint&)>& retype)
+{
+	const auto seen =
+	    voteBranches(s, views, p.views, p.branchShare, p.branchAngle);
+	if (!seen)
+		return std::nullopt;
+	const std::vector<double>& branches = *seen;
+	const TPoint2D from(g.nodes[near].pose.x, g.nodes[near].pose.y);
+	auto nearestOf = [&](double b, int skip)
+	{
+		int best = -1;
+		for (int k = 0; k < static_cast<int>(branches.size()); k++)
+			if (k != skip &&
+			    (best < 0 || off(branches[k], b) < off(branches[best], b)))
+				best = k;
+		return best;
+	};
+	// The branch back to the recorded junction and that junction's exit
+	// towards it.
+	const int back = nearestOf(bearingTo(at, from), -1);
+	const int k = nearestExit(g.nodes[near], bearingTo(from, at));
+	if (back < 0 || k < 0 ||
+	    off(branches[back], bearingTo(at, from)) > p.linkAngle ||
+	    off(g.nodes[near].exits[k].bearing, bearingTo(from, at)) > p.linkAngle)
+		return std::nullopt;
+	// The edge through that exit passed the new junction: it goes on along
+	// the branch nearest to where it is linkBeyond beyond it.
+	int on = -1;
+	if (const int edge = g.nodes[near].exits[k].edge; edge >= 0)
+	{
+		const auto& e = g.edges.at(edge);
+		if (e.from == e.to || (e.from != near && e.to != near))
+			return std::nullopt;
+		const CPose2D origin(g.nodes[e.from].pose);
+		std::vector<TPoint2D> way;
+		for (const auto& q : e.polyline)
+		{
+			double x, y;
+			origin.composePoint(q.x, q.y, x, y);
+			way.emplace_back(x, y);
+		}
+		if (e.to == near)
+			std::reverse(way.begin(), way.end());
+		const double gap = (at - from).norm();
+		const auto beyond = std::find_if(
+		    way.begin(), way.end(),
+		    [&](const TPoint2D& q)
+		    { return (q - from).norm() >= gap + p.linkBeyond; });
+		if (beyond == way.end())
+			return std::nullopt;
+		on = nearestOf(bearingTo(at, *beyond), back);
+		if (on < 0 || off(branches[on], bearingTo(at, *beyond)) > p.linkAngle)
+			return std::nullopt;
+	}
+
+	TMeetPoint n;
+	n.pose = TPose2D(at.x, at.y, bearingTo(from, at));  // as if come from it
+	n.mapPose = n.pose;
+	n.observations = static_cast<uint32_t>(views.size());
+	n.visits = 1;
+	n.firstSeen = std::numeric_limits<double>::infinity();
+	for (size_t i : views)
+	{
+		n.clearance += s[i].clearance / views.size();
+		n.firstSeen = std::min(n.firstSeen, s[i].time);
+	}
+	for (double b : branches)
+	{
+		TExit e;
+		e.bearing = b;
+		e.explored = true;  // the run is over; the check says otherwise
+		n.exits.push_back(e);
+	}
+	n.id = static_cast<uint32_t>(g.nodes.size());
+	if (check)
+	{
+		g.nodes.push_back(n);
+		bool ok = true;
+		for (int b = 0; b < static_cast<int>(branches.size()); b++)
+			ok = ok && (b == back || b == on || check(g, n.id, b));
+		g.nodes.pop_back();
+		if (!ok)
+			return std::nullopt;
+	}
+	retype(n);
+	return insertJunction(g, near, k, n, back, on);
+}
+}  // namespace
+
+TSeenJunctionChanges addSeenJunctions(
+    TGvgGraph& g, const std::vector<TJunctionSighting>& sightings,
+    const TSeenJunctionParams& p, const TBranchCheck& newCheck,
+    const TBranchCheck& bendCheck,
+    const std::function<void(TMeetPoint&)>& retype)
+{
+	TSeenJunctionChanges changes;
+	if (p.views <= 0 || sightings.empty())
+		return changes;
+	const auto groups = groupSightings(sightings, p.cluster);
+	const size_t minViews = static_cast<size_t>(p.views);
+	// A node's own views: the largest group within minDistance of it.
+	auto ownGroup = [&](const TMeetPoint& n) -> const TSightingGroup*
+	{
+		for (const auto& G : groups)  // largest first
+			if (std::hypot(G.mean.x - n.pose.x, G.mean.y - n.pose.y) <
+			    p.minDistance)
+				return &G;
+		return nullptr;
+	};
+	// Bends first: a junction whose third branch was never driven and was
+	// dropped, seen with it all along, gets it back.
+	if (p.restoreBends)
+		for (size_t i = 0; i < g.nodes.size(); i++)
+			if (g.nodes[i].exits.size() == 2)
+				if (const auto* own = ownGroup(g.nodes[i]);
+				    own && own->views.size() >= minViews &&
+				    restoreBend(
+				        g, static_cast<uint32_t>(i), sightings, own->views, p,
+				        bendCheck, retype))
+					changes.bends.push_back(static_cast<uint32_t>(i));
+	for (const auto& G : groups)
+	{
+		if (G.views.size() < minViews)
+			break;
+		int near = -1;
+		double nearD = std::numeric_limits<double>::infinity();
+		for (const auto& n : g.nodes)
+			if (const double d =
+			        std::hypot(n.pose.x - G.mean.x, n.pose.y - G.mean.y);
+			    d < nearD)
+			{
+				nearD = d;
+				near = static_cast<int>(n.id);
+			}
+		// Near enough to have been taken for it, and seen about as often.
+		if (near < 0 || nearD < p.minDistance || nearD > p.maxDistance ||
+		    g.nodes[near].exits.size() < 3)
+			continue;
+		const auto* own = ownGroup(g.nodes[near]);
+		if (G.views.size() < p.share * (own ? own->views.size() : 1))
+			continue;
+		if (const auto id = addJunction(
+		        g, static_cast<uint32_t>(near), G.mean, sightings, G.views, p,
+		        newCheck, retype))
+			changes.added.push_back(*id);
+	}
+	return changes;
+}
+
+}  // namespace gvgmap::gvg

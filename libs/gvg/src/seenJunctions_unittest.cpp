@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+#include <gvgmap/gvg/seenJunctions.h>
+#include <mrpt/core/bits_math.h>
+#include <mrpt/math/wrap2pi.h>
+#include <mrpt/poses/CPose2D.h>
+
+#include <cmath>
+
+using namespace gvgmap::gvg;
+using mrpt::DEG2RAD;
+using mrpt::math::TPoint2D;
+using mrpt::math::TPose2D;
+
+namespace
+{
+TJunctionSighting sighting(double x, double y, std::vector<double> deg = {})
+{
+	TJunctionSighting s;
+	s.at = {x, y};
+	for (double d : deg)
+		s.branches.push_back(DEG2RAD(d));
+	return s;
+}
+}  // namespace
+
+TEST(seenJunctions, groupsGatherNearbySightingsLargestFirst)
+{
+	std::vector<TJunctionSighting> s;
+	// 3 views around (0, 0), 5 around (1, 0), 1 at (5, 5).
+	for (double dx : {-0.05, 0.0, 0.05})
+		s.push_back(sighting(dx, 0.02));
+	for (int i = 0; i < 5; i++)
+		s.push_back(sighting(1.0 + 0.02 * i, -0.02));
+	s.push_back(sighting(5, 5));
+	const auto g = groupSightings(s, 0.3);
+	ASSERT_EQ(g.size(), 3u);
+	EXPECT_EQ(g[0].views.size(), 5u);
+	EXPECT_NEAR(g[0].mean.x, 1.04, 1e-9);
+	EXPECT_NEAR(g[0].mean.y, -0.02, 1e-9);
+	EXPECT_EQ(g[1].views, (std::vector<size_t>{0, 1, 2}));
+	EXPECT_NEAR(g[1].mean.x, 0.0, 1e-9);
+	EXPECT_EQ(g[2].views, (std::vector<size_t>{8}));
+	// 0.3 m apart and more: not one place.
+	EXPECT_EQ(
+	    groupSightings({sighting(0, 0), sighting(0.31, 0)}, 0.3).size(), 2u);
+	EXPECT_TRUE(groupSightings({}, 0.3).empty());
+}
+
+TEST(seenJunctions, branchesAreThoseMostViewsAgreeOn)
+{
+	// A T: branches at 0, 90 and 180 deg in every view (a few degrees of
+	// noise, one view across the +-180 wrap), a stray branch in one view,
+	// and a view merged from three vertices (no branches).
+	std::vector<TJunctionSighting> s = {
+	    sighting(0, 0, {2, 88, 178}), sighting(0, 0, {-2, 92, -179}),
+	    sighting(0, 0, {0, 90, 180, -60}), sighting(0, 0, {1, 91, 179}),
+	    sighting(0, 0)};
+	const std::vector<size_t> all = {0, 1, 2, 3, 4};
+	const auto b = voteBranches(s, all, 3, 0.4, DEG2RAD(30));
+	ASSERT_TRUE(b.has_value());
+	ASSERT_EQ(b->size(), 3u);
+	EXPECT_NEAR((*b)[0], DEG2RAD(0.25), 1e-9);
+	EXPECT_NEAR((*b)[1], DEG2RAD(90.25), 1e-9);
+	EXPECT_NEAR(
+	    std::abs(mrpt::math::wrapToPi((*b)[2] - M_PI)), DEG2RAD(0.5), 1e-9);
+	// Too few views with branches.
+	EXPECT_FALSE(voteBranches(s, all, 5, 0.4, DEG2RAD(30)).has_value());
+	// A bend (two branches) is no junction; five branches are no one
+	// junction.
+	EXPECT_FALSE(voteBranches(
+	                 {sighting(0, 0, {0, 90}), sighting(0, 0, {0, 90})}, {0, 1},
+	                 1, 0.4, DEG2RAD(30))
+	                 .has_value());
+	EXPECT_FALSE(
+	    voteBranches(
+	        {sighting(0, 0, {0, 72, 144, -144, -72})}, {0}, 1, 0.4, DEG2RAD(30))
+	        .has_value());
+}
+
+TEST(seenJunctions, insertJunctionSplitsTheEdgeThroughTheExit)
+{
+	// Node 0 at (0, 0) facing +y, its exit east leading to node 1 at (4, 0)
+	// (edge 0, 0 -> 1); a junction found at (1, 0) on that edge.
+	TGvgGraph g;
+	g.nodes.resize(2);
+	g.nodes[0].id = 0;
+	g.nodes[0].pose = TPose2D(0, 0, M_PI / 2);
+	g.nodes[0].exits = {{0.0, true, 0}, {M_PI / 2, true, -1}, {M_PI, true, -1}};
+	g.nodes[1].id = 1;
+	g.nodes[1].pose = TPose2D(4, 0, 0);
+	g.nodes[1].exits = {{M_PI, true, 0}};
+	TGvgEdge e;
+	e.id = 0;
+	e.from = 0;
+	e.to = 1;
+	e.length = 4.1;
+	e.polyline = {{0, 0}, {0, -2}, {0, -4}};  // in node 0's frame
+	e.relPose.mean = mrpt::poses::CPose2D(TPose2D(0, -4, -M_PI / 2));
+	g.edges.push_back(e);
+
+	TMeetPoint p;
+	p.pose = TPose2D(1, 0, 0);
+	p.exits = {{M_PI, true, -1}, {0, true, -1}, {-M_PI / 2, true, -1}};
+	const uint32_t id = insertJunction(g, 0, 0, p, 0, 1);
+	ASSERT_EQ(id, 2u);
+	ASSERT_EQ(g.nodes.size(), 3u);
+	ASSERT_EQ(g.edges.size(), 2u);
+	// The old edge now runs from the new junction to node 1.
+	const auto& moved = g.edges[0];
+	EXPECT_EQ(moved.from, 2u);
+	EXPECT_EQ(moved.to, 1u);
+	EXPECT_NEAR(moved.length, 3.1, 1e-9);
+	EXPECT_NEAR(moved.relPose.mean.x(), 3, 1e-9);  // node 1 in p's frame
+	EXPECT_NEAR(moved.relPose.mean.y(), 0, 1e-9);
+	EXPECT_NEAR(moved.relPose.mean.phi(), 0, 1e-9);
+	EXPECT_NEAR(moved.polyline.back().x, 3, 1e-9);
+	EXPECT_NEAR(moved.polyline.back().y, 0, 1e-9);
+	EXPECT_NEAR(moved.polyline.front().x, -1, 1e-9);
+	// The link from node 0's exit to the junction's way back.
+	const auto& link = g.edges[1];
+	EXPECT_EQ(link.from, 0u);
+	EXPECT_EQ(link.to, 2u);
+	EXPECT_NEAR(link.length, 1, 1e-9);
+	EXPECT_NEAR(link.relPose.mean.x(), 0, 1e-9);  // in node 0's frame
+	EXPECT_NEAR(link.relPose.mean.y(), -1, 1e-9);
+	EXPECT_EQ(g.nodes[0].exits[0].edge, 1);
+	EXPECT_EQ(g.nodes[2].exits[0].edge, 1);
+	EXPECT_EQ(g.nodes[2].exits[1].edge, 0);
+	EXPECT_EQ(g.nodes[2].exits[2].edge, -1);
+	EXPECT_EQ(g.nodes[1].exits[0].edge, 0);  // node 1 still ends edge 0
+	// The edge stored the other way round (1 -> 0): it now ends at p.
+	TGvgGraph h = g;
+	h.nodes.pop_back();
+	h.edges = {e};
+	std::swap(h.edges[0].from, h.edges[0].to);
+	h.edges[0].relPose.mean = mrpt::poses::CPose2D(TPose2D(-4, 0, M_PI / 2));
+	h.nodes[0].exits[0].edge = 0;
+	insertJunction(h, 0, 0, p, 0, 1);
+	EXPECT_EQ(h.edges[0].from, 1u);
+	EXPECT_EQ(h.edges[0].to, 2u);
+	EXPECT_NEAR(h.edges[0].relPose.mean.x(), -3, 1e-9);  // p in node 1's frame
+	EXPECT_NEAR(h.edges[0].relPose.mean.y(), 0, 1e-9);
+	EXPECT_NEAR(h.edges[0].relPose.mean.phi(), 0, 1e-9);
+}
