@@ -25,6 +25,7 @@ void TGvgBuilderOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(revisit_gate, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate_per_m, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(same_place_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(seen_junction_views, int, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate_max, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(exit_match_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_rotation_drift_deg, double, c, s);
@@ -74,6 +75,9 @@ void TGvgBuilderOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    same_place_distance, "[m] nearer known meet-points are the same place");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    seen_junction_views,
+	    "views making a junction seen beside a recorded one a node (0: off)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    revisit_gate_per_m, "[m/m] gate growth with travel (drift)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(revisit_gate_max, "[m] gate cap");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
@@ -110,6 +114,9 @@ double angDiff(double a, double b)
 constexpr double kDeg = M_PI / 180;
 // [m] farther than its closest approach: the robot is going away
 constexpr double kLeavingMargin = 0.2;
+// [m] Voronoi vertices this near the robot are kept for finish(): nearer
+// views are more accurate (the explorer's range)
+constexpr double kSightingRange = 2.5;
 }  // namespace
 
 void CGvgBuilder::breakPath()
@@ -162,6 +169,25 @@ void CGvgBuilder::processScan(const TBuilderInput& in)
 		m_path.push_back(gvgPoint);
 
 	observe(in);
+}
+
+void CGvgBuilder::finish()
+{
+	TSeenJunctionParams p;
+	p.views = m_opts.seen_junction_views;
+	p.maxDistance = m_opts.same_place_distance + p.cluster;
+	// No seen-space grid here to tell a bend's branch from a pocket.
+	p.restoreBends = false;
+	addSeenJunctions(
+	    m_graph, m_sightings, p, {}, {},
+	    [this](TMeetPoint& n)
+	    {
+		    std::vector<double> bearings;
+		    for (const auto& e : n.exits)
+			    bearings.push_back(e.bearing);
+		    n.degree = static_cast<uint32_t>(n.exits.size());
+		    n.type = classify(bearings, n.pose.phi, n.clearance);
+	    });
 }
 
 void CGvgBuilder::observeMeetPoint(
@@ -227,6 +253,10 @@ void CGvgBuilder::observeMeetPoint(
 void CGvgBuilder::observe(const TBuilderInput& in)
 {
 	const TPoint2D robot = in.odometry.translation();
+	if (in.localGvg && m_opts.seen_junction_views > 0)
+		addSightings(
+		    m_sightings, *in.localGvg, in.odometry.asTPose(), kSightingRange,
+		    in.timestamp);
 	if (in.localGvg)
 		for (const auto& mp : in.localGvg->meetPoints)
 		{

@@ -347,6 +347,7 @@ TMapBuildResult CMapBuilderApp::run(
 	}
 
 	// Layout, then every scan placed through its anchor node.
+	builder.finish();
 	res.graph = builder.graph();
 	openSpaces.recordOpenSpaces(
 	    res.graph, options.builder.open_space_clearance);

@@ -25,6 +25,7 @@
 
 #include <gvgmap/gvg/TGvgGraph.h>
 #include <gvgmap/gvg/localGvg.h>
+#include <gvgmap/gvg/seenJunctions.h>
 #include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/poses/CPose2D.h>
 
@@ -100,6 +101,14 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	double revisit_yaw_sigma_deg = 10;
 	/** [m] polyline points are kept every this much travel (0.2) */
 	double polyline_step = 0.2;
+	/** At the end of the log, a junction of the local GVGs seen at least
+	 * this often (within 2.5 m of the robot) but not recorded, 0.5 m to
+	 * same_place_distance + 0.3 m from a recorded one and seen half as
+	 * often as it, becomes a node (seenJunctions.h). 0 (default): off; 5
+	 * (the explorer's) gives CARMEN Intel P / R 0.72 / 0.67 -> 0.72 / 0.71
+	 * but Freiburg 079 0.68 / 0.80 -> 0.65 / 0.82: without the explorer's
+	 * seen-space test, a branch into unseen space is not told apart */
+	int seen_junction_views = 0;
 
 	void loadFromConfigFile(
 	    const mrpt::config::CConfigFileBase& c,
@@ -132,6 +141,9 @@ public:
 	void setRevisitEvidence(TRevisitEvidence f) { m_evidence = std::move(f); }
 
 	void processScan(const TBuilderInput& in);
+	/** At the end of the log: the junctions seen beside recorded ones but
+	 * never recorded become nodes (see seen_junction_views). */
+	void finish();
 	/** Breaks the path (odometry jump, gap in the log): no edge across. */
 	void breakPath();
 
@@ -202,6 +214,7 @@ private:
 	TRevisitEvidence m_evidence;
 	TGvgGraph m_graph;
 	std::vector<TTrack> m_tracks;
+	std::vector<TJunctionSighting> m_sightings;  //!< see finish()
 	std::vector<uint32_t> m_lastConfirmed;
 	size_t m_rejected = 0, m_revisits = 0;
 
