@@ -142,3 +142,90 @@ TEST(seenJunctions, insertJunctionSplitsTheEdgeThroughTheExit)
 	EXPECT_NEAR(h.edges[0].relPose.mean.y(), 0, 1e-9);
 	EXPECT_NEAR(h.edges[0].relPose.mean.phi(), 0, 1e-9);
 }
+
+namespace
+{
+// Node 0 at the origin (exits east along edge 0 to node 1 at (4, 0),
+// north, west) and node 1; views of node 0 itself and of a junction at
+// (1, 0) with a branch south.
+struct TScene
+{
+	TGvgGraph g;
+	std::vector<TJunctionSighting> s;
+	TScene(int newViews)
+	{
+		g.nodes.resize(2);
+		g.nodes[0].id = 0;
+		g.nodes[0].exits = {
+		    {0, true, 0}, {M_PI / 2, true, -1}, {M_PI, true, -1}};
+		g.nodes[1].id = 1;
+		g.nodes[1].pose = TPose2D(4, 0, 0);
+		g.nodes[1].exits = {{M_PI, true, 0}};
+		TGvgEdge e;
+		e.from = 0;
+		e.to = 1;
+		e.length = 4;
+		e.polyline = {{0, 0}, {2, 0}, {4, 0}};
+		e.relPose.mean = mrpt::poses::CPose2D(4, 0, 0);
+		g.edges.push_back(e);
+		for (int i = 0; i < 10; i++)
+			s.push_back(sighting(0.01 * i, 0, {0, 90, 180}));
+		for (int i = 0; i < newViews; i++)
+			s.push_back(sighting(1 + 0.01 * i, 0.02, {178, 2, -89}));
+	}
+};
+const auto retype = [](TMeetPoint& n)
+{ n.degree = static_cast<uint32_t>(n.exits.size()); };
+}  // namespace
+
+TEST(seenJunctions, aJunctionSeenBesideANodeIsInsertedIntoItsEdge)
+{
+	TScene a(8);
+	const auto c = addSeenJunctions(a.g, a.s, {}, {}, {}, retype);
+	ASSERT_EQ(c.added, (std::vector<uint32_t>{2}));
+	const auto& p = a.g.nodes[2];
+	EXPECT_NEAR(p.pose.x, 1.035, 1e-9);
+	EXPECT_EQ(p.degree, 3u);
+	EXPECT_EQ(p.observations, 8u);
+	EXPECT_EQ(a.g.edges[0].from, 2u);  // now from the new junction to node 1
+	EXPECT_EQ(a.g.edges[1].from, 0u);  // and the link from node 0
+	EXPECT_EQ(a.g.edges[1].to, 2u);
+	EXPECT_EQ(a.g.countUnexploredExits(), 0u);
+	// Seen in fewer than half as many views as node 0 (4 of 10): no.
+	TScene b(4);
+	EXPECT_TRUE(addSeenJunctions(b.g, b.s, {}, {}, {}, retype).added.empty());
+	EXPECT_EQ(b.g.nodes.size(), 2u);
+	// A branch the check refuses (unseen space that way): no.
+	TScene d(8);
+	const auto refuse = [](const TGvgGraph& g, uint32_t n, int k)
+	{ return std::abs(g.nodes[n].exits[k].bearing + M_PI / 2) > 0.1; };
+	EXPECT_TRUE(
+	    addSeenJunctions(d.g, d.s, {}, refuse, {}, retype).added.empty());
+	EXPECT_EQ(d.g.edges.size(), 1u);
+	// Off.
+	TSeenJunctionParams off;
+	off.views = 0;
+	TScene e(8);
+	EXPECT_TRUE(addSeenJunctions(e.g, e.s, off, {}, {}, retype).added.empty());
+}
+
+TEST(seenJunctions, aBendSeenAsAJunctionGetsItsThirdBranch)
+{
+	TGvgGraph g;
+	g.nodes.resize(1);
+	g.nodes[0].exits = {{0, true, -1}, {M_PI, true, -1}};
+	std::vector<TJunctionSighting> s;
+	for (int i = 0; i < 6; i++)
+		s.push_back(sighting(0.02, 0, {1, 179, 91}));
+	TGvgGraph h = g;
+	const auto c = addSeenJunctions(g, s, {}, {}, {}, retype);
+	EXPECT_EQ(c.bends, (std::vector<uint32_t>{0}));
+	ASSERT_EQ(g.nodes[0].exits.size(), 3u);
+	EXPECT_NEAR(g.nodes[0].exits[2].bearing, DEG2RAD(91), 1e-9);
+	EXPECT_TRUE(g.nodes[0].exits[2].explored);
+	EXPECT_EQ(g.nodes[0].degree, 3u);
+	// Refused (a pocket of the bend's disc): it stays a bend.
+	const auto pocket = [](const TGvgGraph&, uint32_t, int) { return false; };
+	EXPECT_TRUE(addSeenJunctions(h, s, {}, {}, pocket, retype).bends.empty());
+	EXPECT_EQ(h.nodes[0].exits.size(), 2u);
+}

@@ -100,9 +100,10 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	 * exits of a meet-point (1.0) */
 	double exit_circle_radius = 1.0;
 	/** At the end of a run, a junction of the local GVG seen at least this
-	 * often (within 2.5 m) but not recorded, 0.5-1.4 m from a recorded one
-	 * and seen half as often as it, becomes a node (the second of two
-	 * junctions that close, taken for the first); 0: off (5) */
+	 * often (within 2.5 m) but not recorded, 0.5 m to same_node_distance +
+	 * 0.3 m from a recorded one and seen half as often as it, becomes a
+	 * node (the second of two junctions that close, taken for the first);
+	 * 0: off (5) */
 	int seen_junction_views = 5;
 
 	TExplorerOptions();
@@ -470,9 +471,6 @@ private:
 	void frontierStep(const mrpt::math::TPose2D& pose, double& v, double& w);
 	/** `blocked`: given up because every path there was blocked. */
 	void endFrontierTravel(const mrpt::math::TPose2D& pose, bool blocked);
-	/** Stuck away from the node it left (in a pocket of clutter it drove
-	 * into): back there over its own trail (gvg/trail.h), then on from the
-	 * node. False when the trail leads nowhere near it. */
 	/** The Voronoi vertices of fresh local GVGs within kSightingRange of
 	 * the robot, over the whole run (see addSeenJunctions()). */
 	std::vector<TJunctionSighting> m_sightings;
@@ -482,6 +480,9 @@ private:
 	 * into the edge through the recorded one's exit towards it; bends seen
 	 * as junctions get their third branch back. */
 	void addSeenJunctions();
+	/** Stuck away from the node it left (in a pocket of clutter it drove
+	 * into): back there over its own trail (gvg/trail.h), then on from the
+	 * node. False when the trail leads nowhere near it. */
 	bool startWayBack(const mrpt::math::TPose2D& pose);
 	void wayBackStep(const mrpt::math::TPose2D& pose, double& v, double& w);
 	std::vector<mrpt::math::TPoint2D> m_wayBack;
