@@ -51,6 +51,12 @@ void CGvgExplorer::addSeenJunctions()
 		logger(
 		    "end: node " + std::to_string(id) +
 		    " seen as a junction: its third branch back");
+	for (uint32_t id : changes.moved)
+		logger(
+		    "end: node " + std::to_string(id) + " moved to (" +
+		    std::to_string(m_graph.nodes[id].pose.x) + ", " +
+		    std::to_string(m_graph.nodes[id].pose.y) +
+		    "), where its junction was seen most");
 	for (uint32_t id : changes.added)
 	{
 		const auto& n = m_graph.nodes[id];

@@ -141,6 +141,46 @@ std::optional<std::vector<double>> voteBranches(
 	return branches;
 }
 
+namespace
+{
+// Edge `e` ended at a node whose frame was `from` and now ends at one
+// whose frame is `to` (odometry frame): its relative pose, and its
+// polyline when it starts there, re-expressed.
+void moveEdgeEnd(
+    TGvgEdge& e, bool start, const CPose2D& from, const CPose2D& to)
+{
+	const CPose2D toInFrom = to - from;
+	if (start)
+	{
+		e.relPose.mean = (CPose2D() - toInFrom) + CPose2D(e.relPose.mean);
+		for (auto& q : e.polyline)
+		{
+			double wx, wy, lx, ly;
+			from.composePoint(q.x, q.y, wx, wy);
+			to.inverseComposePoint(wx, wy, lx, ly);
+			q = TPoint2D(lx, ly);
+		}
+	}
+	else
+		e.relPose.mean = CPose2D(e.relPose.mean) + toInFrom;
+}
+}  // namespace
+
+void moveNode(TGvgGraph& g, uint32_t id, const TPose2D& pose)
+{
+	ASSERT_LT_(id, g.nodes.size());
+	const CPose2D from(g.nodes[id].pose), to(pose);
+	for (auto& e : g.edges)
+	{
+		if (e.from == id)
+			moveEdgeEnd(e, true, from, to);
+		if (e.to == id)
+			moveEdgeEnd(e, false, from, to);
+	}
+	g.nodes[id].pose = pose;
+	g.nodes[id].mapPose = pose;
+}
+
 uint32_t insertJunction(
     TGvgGraph& g, uint32_t near, int exit, TMeetPoint p, int back, int on)
 {
@@ -156,25 +196,11 @@ uint32_t insertJunction(
 	const int edge = g.nodes[near].exits[exit].edge;
 	if (edge >= 0 && on >= 0)
 	{
+		// Measured from or to near: now from or to p, in p's frame.
 		auto& e = g.edges.at(edge);
-		if (e.from == near)
-		{
-			// Measured from near: now from p, in p's frame.
-			e.from = p.id;
-			e.relPose.mean = (CPose2D() - newInNear) + CPose2D(e.relPose.mean);
-			for (auto& q : e.polyline)
-			{
-				double wx, wy, lx, ly;
-				nearPose.composePoint(q.x, q.y, wx, wy);
-				newPose.inverseComposePoint(wx, wy, lx, ly);
-				q = TPoint2D(lx, ly);
-			}
-		}
-		else
-		{
-			e.to = p.id;
-			e.relPose.mean = CPose2D(e.relPose.mean) + newInNear;
-		}
+		const bool start = e.from == near;
+		moveEdgeEnd(e, start, nearPose, newPose);
+		(start ? e.from : e.to) = p.id;
 		e.length = std::max(e.length - gap, 0.0);
 		g.nodes[p.id].exits[on].edge = edge;
 	}
@@ -397,6 +423,49 @@ TSeenJunctionChanges addSeenJunctions(
 		        g, static_cast<uint32_t>(near), G.mean, sightings, G.views, p,
 		        newCheck, retype))
 			changes.added.push_back(*id);
+	}
+	// Junctions placed off: beside a junction node whose own views are few,
+	// a group seen relocateShare times as often, no node near it, all its
+	// branches the node's exits: the node is that junction, recorded where
+	// fewer views put it.
+	for (size_t i = 0; p.relocateShare > 0 && i < g.nodes.size(); i++)
+	{
+		const auto& n = g.nodes[i];
+		if (n.exits.size() < 3)
+			continue;
+		const auto* own = ownGroup(n);
+		const double needed =
+		    p.relocateShare * std::max<size_t>(own ? own->views.size() : 0, 1);
+		for (const auto& G : groups)  // largest first
+		{
+			if (G.views.size() < minViews || G.views.size() < needed)
+				break;
+			const double d =
+			    std::hypot(G.mean.x - n.pose.x, G.mean.y - n.pose.y);
+			bool taken = false;
+			for (const auto& m : g.nodes)
+				taken |= std::hypot(G.mean.x - m.pose.x, G.mean.y - m.pose.y) <
+				         p.minDistance;
+			if (d < p.minDistance || d > p.maxDistance || taken)
+				continue;
+			const auto branches = voteBranches(
+			    sightings, G.views, p.views, p.branchShare, p.branchAngle);
+			bool fits = branches.has_value();
+			for (size_t b = 0; fits && b < branches->size(); b++)
+			{
+				bool exit = false;
+				for (const auto& e : n.exits)
+					exit |= off(e.bearing, (*branches)[b]) <= p.linkAngle;
+				fits = exit;
+			}
+			if (!fits)
+				continue;
+			moveNode(
+			    g, static_cast<uint32_t>(i),
+			    TPose2D(G.mean.x, G.mean.y, n.pose.phi));
+			changes.moved.push_back(static_cast<uint32_t>(i));
+			break;
+		}
 	}
 	return changes;
 }

@@ -229,3 +229,36 @@ TEST(seenJunctions, aBendSeenAsAJunctionGetsItsThirdBranch)
 	EXPECT_TRUE(addSeenJunctions(h, s, {}, {}, pocket, retype).bends.empty());
 	EXPECT_EQ(h.nodes[0].exits.size(), 2u);
 }
+
+TEST(seenJunctions, moveNodeKeepsWhatItsEdgesMeasured)
+{
+	// Node 0 at the origin facing +y, node 1 at (4, 0); edge 0 -> 1.
+	TGvgGraph g;
+	g.nodes.resize(2);
+	g.nodes[0].id = 0;
+	g.nodes[0].pose = TPose2D(0, 0, M_PI / 2);
+	g.nodes[1].id = 1;
+	g.nodes[1].pose = TPose2D(4, 0, 0);
+	TGvgEdge e;
+	e.from = 0;
+	e.to = 1;
+	e.polyline = {{0, 0}, {0, -4}};
+	e.relPose.mean = mrpt::poses::CPose2D(0, -4, -M_PI / 2);
+	g.edges = {e, e};
+	std::swap(g.edges[1].from, g.edges[1].to);  // and 1 -> 0
+	g.edges[1].relPose.mean = mrpt::poses::CPose2D(-4, 0, M_PI / 2);
+	g.edges[1].polyline = {{0, 0}, {-4, 0}};
+	moveNode(g, 0, TPose2D(0.5, 0.5, M_PI / 2));
+	EXPECT_NEAR(g.nodes[0].pose.x, 0.5, 1e-12);
+	EXPECT_NEAR(g.nodes[0].mapPose.y, 0.5, 1e-12);
+	// Node 1 seen from the moved node: (3.5, -0.5) turned into its frame.
+	EXPECT_NEAR(g.edges[0].relPose.mean.x(), -0.5, 1e-9);
+	EXPECT_NEAR(g.edges[0].relPose.mean.y(), -3.5, 1e-9);
+	EXPECT_NEAR(g.edges[0].polyline.back().x, -0.5, 1e-9);  // (4, 0) world
+	EXPECT_NEAR(g.edges[0].polyline.back().y, -3.5, 1e-9);
+	// The moved node seen from node 1; that edge's polyline is node 1's.
+	EXPECT_NEAR(g.edges[1].relPose.mean.x(), -3.5, 1e-9);
+	EXPECT_NEAR(g.edges[1].relPose.mean.y(), 0.5, 1e-9);
+	EXPECT_NEAR(g.edges[1].relPose.mean.phi(), M_PI / 2, 1e-9);
+	EXPECT_NEAR(g.edges[1].polyline.back().x, -4, 1e-12);
+}

@@ -71,6 +71,10 @@ std::optional<std::vector<double>> voteBranches(
 uint32_t insertJunction(
     TGvgGraph& g, uint32_t near, int exit, TMeetPoint p, int back, int on);
 
+/** Moves node `id` to `pose` (odometry frame): the relative poses of its
+ * edges, and the polylines of those that start there, re-expressed. */
+void moveNode(TGvgGraph& g, uint32_t id, const mrpt::math::TPose2D& pose);
+
 struct TSeenJunctionParams
 {
 	/** Views a group needs, and views with branches (5; 0: off) */
@@ -87,6 +91,9 @@ struct TSeenJunctionParams
 	/** [m] where the edge split goes on, beyond the new junction */
 	double linkBeyond = 1.0;
 	bool restoreBends = true;  //!< bends seen as junctions get a branch
+	/** A junction node is moved to a group seen this many times as often
+	 * as its own views, within the distances above (0: never) */
+	double relocateShare = 2.0;
 };
 
 /** Whether branch `exit` of node `node` of `g` (its other exits set) can be
@@ -98,6 +105,7 @@ struct TSeenJunctionChanges
 {
 	std::vector<uint32_t> added;  //!< new nodes
 	std::vector<uint32_t> bends;  //!< bends that became junctions
+	std::vector<uint32_t> moved;  //!< junctions placed off, moved
 };
 
 /** At the end of a run:
@@ -109,7 +117,11 @@ struct TSeenJunctionChanges
  *    and 3 or 4 branches, one back to it (linkAngle), that node's exit
  *    towards it, and one along which the edge through that exit goes on
  *    (linkBeyond beyond the group), becomes a node inserted into that edge
- *    (insertJunction()) if `newCheck` allows each of its other branches.
+ *    (insertJunction()) if `newCheck` allows each of its other branches;
+ *  - a junction node beside a group seen relocateShare times as often as
+ *    its own views, minDistance to maxDistance away, no node within
+ *    minDistance of it, whose branches all match the node's exits
+ *    (linkAngle), is moved there (moveNode()): it was placed off.
  * `retype` sets a node's degree and type from its exits. */
 TSeenJunctionChanges addSeenJunctions(
     TGvgGraph& g, const std::vector<TJunctionSighting>& sightings,
