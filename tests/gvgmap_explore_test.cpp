@@ -302,8 +302,8 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	EXPECT_GE(p, 0.88);  // measured: 0.94
-	EXPECT_GE(r, 0.80);  // measured: 0.87 (0.75 before the seen junctions)
+	EXPECT_GE(p, 0.88);  // measured: 0.95
+	EXPECT_GE(r, 0.80);  // measured: 0.88 (0.75 before the seen junctions)
 	// The true junctions outside halls and rooms' open spaces
 	EXPECT_GE(corridorRecall, 0.88);   // measured: 0.94 (0.84 before)
 	EXPECT_GE(closeJunctions, 8);      // of 12; measured: 10 (5 before)
