@@ -13,11 +13,11 @@ namespace
 // by `yawDriftPerM` per metre travelled (a biased gyro).
 gvg::CGvgBuilder driveLadder(
     const std::vector<TPoint2D>& wps, double yawDriftPerM = 0,
-    double jumpAtX = 1e9)
+    double jumpAtX = 1e9, const gvg::TGvgBuilderOptions& opts = {})
 {
 	bool jumped = false;
 	const auto world = test::ladderWorld();
-	gvg::CGvgBuilder b;
+	gvg::CGvgBuilder b(opts);
 	double travelled = 0;
 	mrpt::poses::CPose2D odo;
 	std::optional<TPose2D> prev;
@@ -112,4 +112,25 @@ TEST(CGvgBuilder, odometryJumpBreaksThePath)
 	EXPECT_EQ(b.graph().nodes.size(), 2u);
 	EXPECT_EQ(b.graph().edges.size(), 0u);
 	EXPECT_EQ(b.anchorNode(), 1);  // the path restarted at T2
+}
+
+TEST(CGvgBuilder, seenJunctionsAddNothingWhereEveryJunctionIsANode)
+{
+	// The ladder's two T junctions are nodes: the junctions seen at the end
+	// (seen_junction_views) find no other one; the map stays the same.
+	const std::vector<TPoint2D> wps = {{0, 0},  {20, 0}, {20, 10},
+	                                   {0, 10}, {0, 0},  {14, 0}};
+	gvg::TGvgBuilderOptions o;
+	o.seen_junction_views = 5;
+	auto on = driveLadder(wps, 0, 1e9, o);
+	auto off = driveLadder(wps);
+	on.finish();
+	off.finish();
+	ASSERT_EQ(on.graph().nodes.size(), 2u);
+	ASSERT_EQ(on.graph().edges.size(), off.graph().edges.size());
+	for (size_t i = 0; i < 2; i++)
+	{
+		EXPECT_EQ(on.graph().nodes[i].pose, off.graph().nodes[i].pose);
+		EXPECT_EQ(on.graph().nodes[i].degree, 3u);
+	}
 }
