@@ -302,10 +302,12 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	EXPECT_GE(p, 0.88);  // measured: 0.95
+	// measured: 0.96 (0.95 before the open-space nodes beside one seen
+	// far more often were merged into it)
+	EXPECT_GE(p, 0.92);
 	EXPECT_GE(r, 0.80);  // measured: 0.88 (0.75 before the seen junctions)
 	// The true junctions outside halls and rooms' open spaces
-	EXPECT_GE(corridorRecall, 0.88);   // measured: 0.94 (0.84 before)
+	EXPECT_GE(corridorRecall, 0.88);   // measured: 0.96 (0.84 before)
 	EXPECT_GE(closeJunctions, 8);      // of 12; measured: 10 (5 before)
 	EXPECT_GE(offCentreJunctions, 3);  // of 6; measured: 5 (0.02-0.47 m)
 	// Of the 9 room junctions, within 0.5 m: measured 9.

@@ -42,9 +42,22 @@ void CGvgExplorer::addSeenJunctions()
 	// Freiburg 079's corridor bend at (6.2, 11.3)).
 	const auto bendCheck = [this](const TGvgGraph&, uint32_t n, int exit)
 	{ return !frontierBeyond(n, exit) && !isSpur(n, exit); };
+	const auto retype = [this](TMeetPoint& n) { exitsChanged(n, false); };
 	const auto changes = gvg::addSeenJunctions(
-	    m_graph, m_sightings, p, newCheck, bendCheck,
-	    [this](TMeetPoint& n) { exitsChanged(n, false); });
+	    m_graph, m_sightings, p, newCheck, bendCheck, retype);
+	log(changes);
+	// Last: it shifts node ids.
+	for (const auto& at :
+	     gvg::mergeOpenSpaceNodes(m_graph, m_sightings, p, retype))
+		if (logger)
+			logger(
+			    "end: open-space node at (" + std::to_string(at.x) + ", " +
+			    std::to_string(at.y) +
+			    ") merged into the one seen most beside it");
+}
+
+void CGvgExplorer::log(const TSeenJunctionChanges& changes) const
+{
 	if (!logger)
 		return;
 	for (uint32_t id : changes.bends)

@@ -470,4 +470,169 @@ TSeenJunctionChanges addSeenJunctions(
 	return changes;
 }
 
+void mergeNodes(TGvgGraph& g, uint32_t keep, uint32_t drop, double linkAngle)
+{
+	ASSERT_(keep != drop && keep < g.nodes.size() && drop < g.nodes.size());
+	const CPose2D dropPose(g.nodes[drop].pose), keepPose(g.nodes[keep].pose);
+	const TPoint2D at(keepPose.x(), keepPose.y());
+	// The edges between the two go; keep's exits through them are free.
+	std::vector<bool> gone(g.edges.size(), false);
+	for (const auto& e : g.edges)
+		gone[e.id] = (e.from == keep && e.to == drop) ||
+		             (e.from == drop && e.to == keep);
+	for (auto& x : g.nodes[keep].exits)
+		if (x.edge >= 0 && gone[x.edge])
+			x.edge = -1;
+	// drop's other edges (revisit ones too, with no exit of their own) end
+	// at keep.
+	for (auto& e : g.edges)
+	{
+		if (gone[e.id])
+			continue;
+		if (e.from == drop)
+			moveEdgeEnd(e, true, dropPose, keepPose), e.from = keep;
+		if (e.to == drop)
+			moveEdgeEnd(e, false, dropPose, keepPose), e.to = keep;
+	}
+	// Each of drop's exits is keep's exit in its direction (from keep, to
+	// where its edge is 1 m beyond drop, else its far end), or a new one.
+	const double beyond =
+	    (TPoint2D(dropPose.x(), dropPose.y()) - at).norm() + 1.0;
+	for (const auto& x : g.nodes[drop].exits)
+	{
+		if (x.edge >= 0 && gone[x.edge])
+			continue;
+		double bearing = x.bearing;
+		if (x.edge >= 0)
+		{
+			const auto& e = g.edges[x.edge];
+			const CPose2D origin(g.nodes[e.from].pose);
+			std::vector<TPoint2D> way;
+			for (const auto& q : e.polyline)
+			{
+				double wx, wy;
+				origin.composePoint(q.x, q.y, wx, wy);
+				way.emplace_back(wx, wy);
+			}
+			if (e.to == keep && e.from != keep)
+				std::reverse(way.begin(), way.end());
+			const auto far = std::find_if(
+			    way.begin(), way.end(),
+			    [&](const TPoint2D& q) { return (q - at).norm() >= beyond; });
+			if (far != way.end())
+				bearing = bearingTo(at, *far);
+			else if (!way.empty() && (way.back() - at).norm() > 0.1)
+				bearing = bearingTo(at, way.back());
+		}
+		TExit* same = nullptr;
+		for (auto& k : g.nodes[keep].exits)
+			if (off(k.bearing, bearing) <= linkAngle &&
+			    (!same || (same->edge >= 0 && k.edge < 0)))
+				same = &k;
+		if (same && same->edge < 0)
+		{
+			same->edge = x.edge;
+			same->explored = same->explored || x.explored;
+		}
+		else if (!same)
+		{
+			TExit k = x;
+			k.bearing = bearing;
+			g.nodes[keep].exits.push_back(k);
+		}
+		// else: a second edge the same way (both reach the same place)
+	}
+	g.nodes[keep].visits += g.nodes[drop].visits;
+	g.nodes[keep].firstSeen =
+	    std::min(g.nodes[keep].firstSeen, g.nodes[drop].firstSeen);
+
+	// Erase the edges and the node; shift the ids above them down.
+	std::vector<int32_t> newEdge(g.edges.size(), -1);
+	std::vector<TGvgEdge> edges;
+	for (auto& e : g.edges)
+		if (!gone[e.id])
+		{
+			newEdge[e.id] = static_cast<int32_t>(edges.size());
+			e.id = static_cast<uint32_t>(edges.size());
+			edges.push_back(std::move(e));
+		}
+	g.edges = std::move(edges);
+	g.nodes.erase(g.nodes.begin() + drop);
+	const auto shifted = [drop](uint32_t id)
+	{ return id > drop ? id - 1 : id; };
+	for (auto& n : g.nodes)
+	{
+		n.id = shifted(n.id);
+		for (auto& x : n.exits)
+			if (x.edge >= 0)
+				x.edge = newEdge[x.edge];
+	}
+	for (auto& e : g.edges)
+		e.from = shifted(e.from), e.to = shifted(e.to);
+	for (auto& os : g.openSpaces)
+	{
+		os.anchor = shifted(os.anchor);
+		std::vector<uint32_t> nodes;
+		for (uint32_t n : os.nodes)
+			if (n != drop)
+				nodes.push_back(shifted(n));
+		os.nodes = nodes;
+	}
+}
+
+std::vector<TPoint2D> mergeOpenSpaceNodes(
+    TGvgGraph& g, const std::vector<TJunctionSighting>& sightings,
+    const TSeenJunctionParams& p,
+    const std::function<void(TMeetPoint&)>& retype)
+{
+	std::vector<TPoint2D> merged;
+	if (p.views <= 0 || p.mergeShare <= 0 || sightings.empty())
+		return merged;
+	const auto groups = groupSightings(sightings, p.cluster);
+	const auto ownViews = [&](const TMeetPoint& n) -> size_t
+	{
+		for (const auto& G : groups)  // largest first
+			if (std::hypot(G.mean.x - n.pose.x, G.mean.y - n.pose.y) <
+			    p.minDistance)
+				return G.views.size();
+		return 0;
+	};
+	const auto isOpenJunction = [](const TMeetPoint& n) {
+		return n.type == laser::TMeetPointType::OpenSpace &&
+		       n.exits.size() >= 3;
+	};
+	for (bool again = true; again;)
+	{
+		again = false;
+		// The weakest node with a node seen mergeShare times as often near.
+		int drop = -1, keep = -1;
+		size_t dropViews = 0;
+		for (const auto& d : g.nodes)
+		{
+			if (!isOpenJunction(d) || (drop >= 0 && ownViews(d) >= dropViews))
+				continue;
+			const size_t dv = ownViews(d);
+			int best = -1;
+			for (const auto& k : g.nodes)
+				if (k.id != d.id && isOpenJunction(k) &&
+				    ownViews(k) >= p.mergeShare * std::max<size_t>(dv, 1) &&
+				    std::hypot(k.pose.x - d.pose.x, k.pose.y - d.pose.y) <
+				        p.mergeDistance &&
+				    (best < 0 || ownViews(k) > ownViews(g.nodes[best])))
+					best = static_cast<int>(k.id);
+			if (best >= 0)
+				drop = static_cast<int>(d.id), keep = best, dropViews = dv;
+		}
+		if (drop < 0)
+			break;
+		merged.emplace_back(g.nodes[drop].pose.x, g.nodes[drop].pose.y);
+		mergeNodes(
+		    g, static_cast<uint32_t>(keep), static_cast<uint32_t>(drop),
+		    p.linkAngle);
+		retype(g.nodes[keep > drop ? keep - 1 : keep]);
+		again = true;
+	}
+	return merged;
+}
+
 }  // namespace gvgmap::gvg

@@ -262,3 +262,118 @@ TEST(seenJunctions, moveNodeKeepsWhatItsEdgesMeasured)
 	EXPECT_NEAR(g.edges[1].relPose.mean.phi(), M_PI / 2, 1e-9);
 	EXPECT_NEAR(g.edges[1].polyline.back().x, -4, 1e-12);
 }
+
+namespace
+{
+// Node 2 ("keep", at (0, 0.3)) and node 1 ("drop", 1.1 m south of it),
+// joined by edge 1; drop's edges west to node 0 at (-3, 0) (edge 0) and
+// south to node 3 at (0, -4) (edge 3), and a revisit edge 3 -> 1 with no
+// exit (edge 2). Keep's exits: south (edge 1), east and west (no edge).
+TGvgGraph mergeScene()
+{
+	TGvgGraph g;
+	g.nodes.resize(4);
+	const TPose2D poses[] = {{-3, 0, 0}, {0, -0.8, 0}, {0, 0.3, 0}, {0, -4, 0}};
+	for (uint32_t i = 0; i < 4; i++)
+	{
+		g.nodes[i].id = i;
+		g.nodes[i].pose = poses[i];
+		g.nodes[i].visits = 1;
+		g.nodes[i].type = gvgmap::laser::TMeetPointType::OpenSpace;
+	}
+	g.nodes[0].exits = {{0, true, 0}};
+	g.nodes[1].exits = {
+	    {M_PI, true, 0}, {M_PI / 2, true, 1}, {-M_PI / 2, true, 3}};
+	g.nodes[2].exits = {{-M_PI / 2, true, 1}, {0, true, -1}, {M_PI, true, -1}};
+	g.nodes[3].exits = {{M_PI / 2, true, 3}};
+	const auto edge =
+	    [&](uint32_t from, uint32_t to, std::vector<TPoint2D> polyline)
+	{
+		TGvgEdge e;
+		e.id = static_cast<uint32_t>(g.edges.size());
+		e.from = from;
+		e.to = to;
+		e.polyline = polyline;
+		e.relPose.mean =
+		    mrpt::poses::CPose2D(poses[to]) - mrpt::poses::CPose2D(poses[from]);
+		g.edges.push_back(e);
+	};
+	edge(0, 1, {{0, 0}, {1.5, 0}, {3, -0.8}});
+	edge(1, 2, {{0, 0}, {0, 1.1}});
+	edge(3, 1, {{0, 0}, {0, 3.2}});
+	g.edges.back().revisit = true;
+	edge(1, 3, {{0, 0}, {0, -1.5}, {0, -3.2}});
+	return g;
+}
+}  // namespace
+
+TEST(seenJunctions, mergeNodesReattachesEdgesAndShiftsIds)
+{
+	TGvgGraph g = mergeScene();
+	mergeNodes(g, 2, 1, DEG2RAD(45));
+	ASSERT_EQ(g.nodes.size(), 3u);
+	ASSERT_EQ(g.edges.size(), 3u);  // the edge between the two is gone
+	for (uint32_t i = 0; i < 3; i++)
+	{
+		EXPECT_EQ(g.nodes[i].id, i);
+		EXPECT_EQ(g.edges[i].id, i);
+	}
+	const auto& keep = g.nodes[1];  // was node 2
+	EXPECT_NEAR(keep.pose.y, 0.3, 1e-12);
+	EXPECT_EQ(keep.visits, 2u);
+	// West: the edge from node 0, now ending at keep; south: the edge to
+	// the old node 3 (now 2); east: still without an edge.
+	ASSERT_EQ(keep.exits.size(), 3u);
+	EXPECT_EQ(keep.exits[0].edge, 2);
+	EXPECT_EQ(keep.exits[1].edge, -1);
+	EXPECT_EQ(keep.exits[2].edge, 0);
+	EXPECT_EQ(g.edges[0].from, 0u);
+	EXPECT_EQ(g.edges[0].to, 1u);
+	EXPECT_NEAR(g.edges[0].relPose.mean.x(), 3.0, 1e-9);
+	EXPECT_NEAR(g.edges[0].relPose.mean.y(), 0.3, 1e-9);
+	// The revisit edge (no exit) is re-attached too: 2 -> keep.
+	EXPECT_EQ(g.edges[1].from, 2u);
+	EXPECT_EQ(g.edges[1].to, 1u);
+	EXPECT_NEAR(g.edges[1].relPose.mean.y(), 4.3, 1e-9);
+	// keep -> old node 3, its polyline now in keep's frame.
+	EXPECT_EQ(g.edges[2].from, 1u);
+	EXPECT_EQ(g.edges[2].to, 2u);
+	EXPECT_NEAR(g.edges[2].relPose.mean.y(), -4.3, 1e-9);
+	EXPECT_NEAR(g.edges[2].polyline.front().y, -1.1, 1e-9);
+	EXPECT_NEAR(g.edges[2].polyline.back().y, -4.3, 1e-9);
+	EXPECT_EQ(g.nodes[2].exits[0].edge, 2);
+	EXPECT_EQ(g.nodes[0].exits[0].edge, 0);
+}
+
+TEST(seenJunctions, anOpenSpaceNodeBesideOneSeenFarMoreIsMergedIntoIt)
+{
+	const auto views = [](int keep, int drop)
+	{
+		std::vector<TJunctionSighting> s;
+		for (int i = 0; i < keep; i++)
+			s.push_back(sighting(0.01 * (i % 5), 0.3, {-90, 0, 180}));
+		for (int i = 0; i < drop; i++)
+			s.push_back(sighting(0.01 * (i % 5), -0.8, {-90, 90, 180}));
+		return s;
+	};
+	TGvgGraph g = mergeScene();
+	const auto merged = mergeOpenSpaceNodes(g, views(30, 8), {}, retype);
+	ASSERT_EQ(merged.size(), 1u);
+	EXPECT_NEAR(merged[0].y, -0.8, 1e-12);
+	ASSERT_EQ(g.nodes.size(), 3u);
+	EXPECT_EQ(g.nodes[1].degree, 3u);  // retyped
+	// Seen under three times as often: both stay.
+	TGvgGraph h = mergeScene();
+	EXPECT_TRUE(mergeOpenSpaceNodes(h, views(30, 12), {}, retype).empty());
+	EXPECT_EQ(h.nodes.size(), 4u);
+	// Not in an open space (corridor junctions): both stay.
+	TGvgGraph c = mergeScene();
+	for (auto& n : c.nodes)
+		n.type = gvgmap::laser::TMeetPointType::TJunctionLeft;
+	EXPECT_TRUE(mergeOpenSpaceNodes(c, views(30, 8), {}, retype).empty());
+	// Off.
+	TSeenJunctionParams off;
+	off.mergeShare = 0;
+	TGvgGraph o = mergeScene();
+	EXPECT_TRUE(mergeOpenSpaceNodes(o, views(30, 8), off, retype).empty());
+}

@@ -94,6 +94,11 @@ struct TSeenJunctionParams
 	/** A junction node is moved to a group seen this many times as often
 	 * as its own views, within the distances above (0: never) */
 	double relocateShare = 2.0;
+	/** Two open-space junction nodes within mergeDistance: the one whose own
+	 * views are under 1 / mergeShare of the other's is merged into it
+	 * (mergeOpenSpaceNodes(); 0: never) */
+	double mergeShare = 3.0;
+	double mergeDistance = 1.5;  //!< [m]
 };
 
 /** Whether branch `exit` of node `node` of `g` (its other exits set) can be
@@ -127,6 +132,27 @@ TSeenJunctionChanges addSeenJunctions(
     TGvgGraph& g, const std::vector<TJunctionSighting>& sightings,
     const TSeenJunctionParams& params, const TBranchCheck& newCheck,
     const TBranchCheck& bendCheck,
+    const std::function<void(TMeetPoint&)>& retype);
+
+/** Merges node `drop` into node `keep` (both in `g`): the edges between
+ * them are removed, drop's other edges end at keep instead (relative poses
+ * and polylines re-expressed), each through keep's exit in its direction
+ * (within `linkAngle`, the first free one) or a new exit; then `drop` is
+ * erased and the node and edge ids above it are shifted down. */
+void mergeNodes(TGvgGraph& g, uint32_t keep, uint32_t drop, double linkAngle);
+
+/** At the end of a run, after addSeenJunctions(): in a wide open space the
+ * local GVG of a 180 deg laser shows vertices that come and go with what is
+ * in view, and the robot records some as nodes beside the one the views
+ * keep showing (Intel's crossing of wide corridors at (30.2, 28.0)). Each
+ * open-space junction node within mergeDistance of another whose own views
+ * (the largest group within minDistance) are mergeShare times its own is
+ * merged into it (mergeNodes()), weakest first. Returns the positions
+ * (odometry frame) of the nodes merged away; `retype` is called on the
+ * nodes kept. */
+std::vector<mrpt::math::TPoint2D> mergeOpenSpaceNodes(
+    TGvgGraph& g, const std::vector<TJunctionSighting>& sightings,
+    const TSeenJunctionParams& params,
     const std::function<void(TMeetPoint&)>& retype);
 
 }  // namespace gvgmap::gvg
