@@ -235,6 +235,22 @@ double bearingTo(const TPoint2D& from, const TPoint2D& to)
 {
 	return std::atan2(to.y - from.y, to.x - from.x);
 }
+// Edge `e`'s polyline in the odometry frame, from its end at `node`.
+std::vector<TPoint2D> wayFrom(
+    const TGvgGraph& g, const TGvgEdge& e, uint32_t node)
+{
+	const CPose2D origin(g.nodes[e.from].pose);
+	std::vector<TPoint2D> way;
+	for (const auto& q : e.polyline)
+	{
+		double x, y;
+		origin.composePoint(q.x, q.y, x, y);
+		way.emplace_back(x, y);
+	}
+	if (e.to == node && e.from != node)
+		std::reverse(way.begin(), way.end());
+	return way;
+}
 
 // A bend seen as a junction in `views`: its third branch, if the check
 // allows it.
@@ -311,16 +327,7 @@ std::optional<uint32_t> addJunction(
 		const auto& e = g.edges.at(edge);
 		if (e.from == e.to || (e.from != near && e.to != near))
 			return std::nullopt;
-		const CPose2D origin(g.nodes[e.from].pose);
-		std::vector<TPoint2D> way;
-		for (const auto& q : e.polyline)
-		{
-			double x, y;
-			origin.composePoint(q.x, q.y, x, y);
-			way.emplace_back(x, y);
-		}
-		if (e.to == near)
-			std::reverse(way.begin(), way.end());
+		const auto way = wayFrom(g, e, near);
 		const double gap = (at - from).norm();
 		const auto beyond = std::find_if(
 		    way.begin(), way.end(),
@@ -505,17 +512,7 @@ void mergeNodes(TGvgGraph& g, uint32_t keep, uint32_t drop, double linkAngle)
 		double bearing = x.bearing;
 		if (x.edge >= 0)
 		{
-			const auto& e = g.edges[x.edge];
-			const CPose2D origin(g.nodes[e.from].pose);
-			std::vector<TPoint2D> way;
-			for (const auto& q : e.polyline)
-			{
-				double wx, wy;
-				origin.composePoint(q.x, q.y, wx, wy);
-				way.emplace_back(wx, wy);
-			}
-			if (e.to == keep && e.from != keep)
-				std::reverse(way.begin(), way.end());
+			const auto way = wayFrom(g, g.edges[x.edge], keep);
 			const auto far = std::find_if(
 			    way.begin(), way.end(),
 			    [&](const TPoint2D& q) { return (q - at).norm() >= beyond; });
