@@ -302,7 +302,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	// measured: 0.96 (0.95 before the open-space nodes beside one seen
+	// measured: 0.97 (0.95 before the junction nodes beside one seen
 	// far more often were merged into it)
 	EXPECT_GE(p, 0.92);
 	EXPECT_GE(r, 0.80);  // measured: 0.88 (0.75 before the seen junctions)

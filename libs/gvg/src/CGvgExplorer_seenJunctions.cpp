@@ -48,12 +48,12 @@ void CGvgExplorer::addSeenJunctions()
 	log(changes);
 	// Last: it shifts node ids.
 	for (const auto& at :
-	     gvg::mergeOpenSpaceNodes(m_graph, m_sightings, p, retype))
+	     gvg::mergeWeakJunctions(m_graph, m_sightings, p, retype))
 		if (logger)
 			logger(
-			    "end: open-space node at (" + std::to_string(at.x) + ", " +
+			    "end: junction node at (" + std::to_string(at.x) + ", " +
 			    std::to_string(at.y) +
-			    ") merged into the one seen most beside it");
+			    ") merged into the one seen far more often beside it");
 }
 
 void CGvgExplorer::log(const TSeenJunctionChanges& changes) const

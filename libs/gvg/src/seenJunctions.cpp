@@ -577,13 +577,13 @@ void mergeNodes(TGvgGraph& g, uint32_t keep, uint32_t drop, double linkAngle)
 	}
 }
 
-std::vector<TPoint2D> mergeOpenSpaceNodes(
+std::vector<TPoint2D> mergeWeakJunctions(
     TGvgGraph& g, const std::vector<TJunctionSighting>& sightings,
     const TSeenJunctionParams& p,
     const std::function<void(TMeetPoint&)>& retype)
 {
 	std::vector<TPoint2D> merged;
-	if (p.views <= 0 || p.mergeShare <= 0 || sightings.empty())
+	if (p.views <= 0 || sightings.empty())
 		return merged;
 	const auto groups = groupSightings(sightings, p.cluster);
 	const auto ownViews = [&](const TMeetPoint& n) -> size_t
@@ -594,31 +594,43 @@ std::vector<TPoint2D> mergeOpenSpaceNodes(
 				return G.views.size();
 		return 0;
 	};
-	const auto isOpenJunction = [](const TMeetPoint& n) {
-		return n.type == laser::TMeetPointType::OpenSpace &&
-		       n.exits.size() >= 3;
+	const auto isOpen = [](const TMeetPoint& n)
+	{ return n.type == laser::TMeetPointType::OpenSpace; };
+	// Whether `weak` is a shadow of `strong` (both junctions).
+	const auto shadow = [&](const TMeetPoint& weak, const TMeetPoint& strong)
+	{
+		if (weak.id == strong.id || weak.exits.size() < 3 ||
+		    strong.exits.size() < 3)
+			return false;
+		const double d = std::hypot(
+		    strong.pose.x - weak.pose.x, strong.pose.y - weak.pose.y);
+		const double ratio = static_cast<double>(ownViews(strong)) /
+		                     std::max<size_t>(ownViews(weak), 1);
+		const bool open = isOpen(weak) && isOpen(strong) && p.mergeShare > 0 &&
+		                  d < p.mergeDistance && ratio >= p.mergeShare;
+		const bool any = p.mergeAnyShare > 0 && d < p.mergeAnyDistance &&
+		                 ratio >= p.mergeAnyShare;
+		return open || any;
 	};
 	for (bool again = true; again;)
 	{
 		again = false;
-		// The weakest node with a node seen mergeShare times as often near.
+		// The weakest node that is the shadow of another; into the
+		// strongest such.
 		int drop = -1, keep = -1;
 		size_t dropViews = 0;
 		for (const auto& d : g.nodes)
 		{
-			if (!isOpenJunction(d) || (drop >= 0 && ownViews(d) >= dropViews))
+			if (d.exits.size() < 3 || (drop >= 0 && ownViews(d) >= dropViews))
 				continue;
-			const size_t dv = ownViews(d);
 			int best = -1;
 			for (const auto& k : g.nodes)
-				if (k.id != d.id && isOpenJunction(k) &&
-				    ownViews(k) >= p.mergeShare * std::max<size_t>(dv, 1) &&
-				    std::hypot(k.pose.x - d.pose.x, k.pose.y - d.pose.y) <
-				        p.mergeDistance &&
+				if (shadow(d, k) &&
 				    (best < 0 || ownViews(k) > ownViews(g.nodes[best])))
 					best = static_cast<int>(k.id);
 			if (best >= 0)
-				drop = static_cast<int>(d.id), keep = best, dropViews = dv;
+				drop = static_cast<int>(d.id), keep = best,
+				dropViews = ownViews(d);
 		}
 		if (drop < 0)
 			break;

@@ -345,7 +345,7 @@ TEST(seenJunctions, mergeNodesReattachesEdgesAndShiftsIds)
 	EXPECT_EQ(g.nodes[0].exits[0].edge, 0);
 }
 
-TEST(seenJunctions, anOpenSpaceNodeBesideOneSeenFarMoreIsMergedIntoIt)
+TEST(seenJunctions, aJunctionBesideOneSeenFarMoreIsMergedIntoIt)
 {
 	const auto views = [](int keep, int drop)
 	{
@@ -357,23 +357,30 @@ TEST(seenJunctions, anOpenSpaceNodeBesideOneSeenFarMoreIsMergedIntoIt)
 		return s;
 	};
 	TGvgGraph g = mergeScene();
-	const auto merged = mergeOpenSpaceNodes(g, views(30, 8), {}, retype);
+	const auto merged = mergeWeakJunctions(g, views(30, 8), {}, retype);
 	ASSERT_EQ(merged.size(), 1u);
 	EXPECT_NEAR(merged[0].y, -0.8, 1e-12);
 	ASSERT_EQ(g.nodes.size(), 3u);
 	EXPECT_EQ(g.nodes[1].degree, 3u);  // retyped
 	// Seen under three times as often: both stay.
 	TGvgGraph h = mergeScene();
-	EXPECT_TRUE(mergeOpenSpaceNodes(h, views(30, 12), {}, retype).empty());
+	EXPECT_TRUE(mergeWeakJunctions(h, views(30, 12), {}, retype).empty());
 	EXPECT_EQ(h.nodes.size(), 4u);
-	// Not in an open space (corridor junctions): both stay.
+	// Corridor junctions: only within mergeAnyDistance (1.0 m; these are
+	// 1.1 m apart), seen mergeAnyShare (5) times as often.
 	TGvgGraph c = mergeScene();
 	for (auto& n : c.nodes)
 		n.type = gvgmap::laser::TMeetPointType::TJunctionLeft;
-	EXPECT_TRUE(mergeOpenSpaceNodes(c, views(30, 8), {}, retype).empty());
+	EXPECT_TRUE(mergeWeakJunctions(c, views(40, 8), {}, retype).empty());
+	TSeenJunctionParams wider;
+	wider.mergeAnyDistance = 1.2;
+	EXPECT_TRUE(mergeWeakJunctions(c, views(30, 8), wider, retype).empty());
+	EXPECT_EQ(mergeWeakJunctions(c, views(40, 8), wider, retype).size(), 1u);
+	EXPECT_EQ(c.nodes.size(), 3u);
 	// Off.
 	TSeenJunctionParams off;
 	off.mergeShare = 0;
+	off.mergeAnyShare = 0;
 	TGvgGraph o = mergeScene();
-	EXPECT_TRUE(mergeOpenSpaceNodes(o, views(30, 8), off, retype).empty());
+	EXPECT_TRUE(mergeWeakJunctions(o, views(30, 8), off, retype).empty());
 }

@@ -52,12 +52,12 @@ struct TExplorerOptions : public mrpt::config::CLoadableOptions
 	/** [layout] of the map written at the end: the nodes are held tightly
 	 * where the robot placed them (it re-localises on-line; the edges'
 	 * odometry drifts more: Intel seeds 1-30 junction P/R 0.919/0.871 with
-	 * 0.3 m, 0.931/0.882 with 0.03 m), and edges off the consensus are
-	 * downweighted */
+	 * 0.3 m, 0.931/0.882 with 0.03 m; 0.01 m scores as the robot's own
+	 * poses do), and edges off the consensus are downweighted */
 	TLayoutOptions layout = []
 	{
 		TLayoutOptions o;
-		o.prior_sigma = 0.03;
+		o.prior_sigma = 0.01;
 		o.robust_rounds = 5;
 		return o;
 	}();

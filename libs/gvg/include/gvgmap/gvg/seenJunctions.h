@@ -95,10 +95,13 @@ struct TSeenJunctionParams
 	 * as its own views, within the distances above (0: never) */
 	double relocateShare = 2.0;
 	/** Two open-space junction nodes within mergeDistance: the one whose own
-	 * views are under 1 / mergeShare of the other's is merged into it
-	 * (mergeOpenSpaceNodes(); 0: never) */
+	 * views are 1 / mergeShare of the other's or fewer is merged into it
+	 * (mergeWeakJunctions(); 0: never) */
 	double mergeShare = 3.0;
 	double mergeDistance = 1.5;  //!< [m]
+	/** The same for any two junction nodes (0: never) */
+	double mergeAnyShare = 5.0;
+	double mergeAnyDistance = 1.0;  //!< [m]
 };
 
 /** Whether branch `exit` of node `node` of `g` (its other exits set) can be
@@ -141,16 +144,21 @@ TSeenJunctionChanges addSeenJunctions(
  * erased and the node and edge ids above it are shifted down. */
 void mergeNodes(TGvgGraph& g, uint32_t keep, uint32_t drop, double linkAngle);
 
-/** At the end of a run, after addSeenJunctions(): in a wide open space the
- * local GVG of a 180 deg laser shows vertices that come and go with what is
- * in view, and the robot records some as nodes beside the one the views
- * keep showing (Intel's crossing of wide corridors at (30.2, 28.0)). Each
- * open-space junction node within mergeDistance of another whose own views
- * (the largest group within minDistance) are mergeShare times its own is
- * merged into it (mergeNodes()), weakest first. Returns the positions
- * (odometry frame) of the nodes merged away; `retype` is called on the
- * nodes kept. */
-std::vector<mrpt::math::TPoint2D> mergeOpenSpaceNodes(
+/** At the end of a run, after addSeenJunctions(): junction nodes that are
+ * the shadow of a nearby one seen far more often are merged into it
+ * (mergeNodes()), weakest first:
+ *  - two open-space nodes within mergeDistance, one with mergeShare times
+ *    the other's own views (the largest group within minDistance): in a
+ *    wide open space the local GVG of a 180 deg laser shows vertices that
+ *    come and go with what is in view, and the robot records some beside
+ *    the one the views keep showing (Intel's crossing of wide corridors at
+ *    (30.2, 28.0));
+ *  - any two within mergeAnyDistance, with mergeAnyShare times the views: a
+ *    junction recorded 0.6-0.7 m off beside the one added where it was
+ *    seen most (addSeenJunctions()).
+ * Returns the positions (odometry frame) of the nodes merged away;
+ * `retype` is called on the nodes kept. */
+std::vector<mrpt::math::TPoint2D> mergeWeakJunctions(
     TGvgGraph& g, const std::vector<TJunctionSighting>& sightings,
     const TSeenJunctionParams& params,
     const std::function<void(TMeetPoint&)>& retype);
