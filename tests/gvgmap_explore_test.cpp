@@ -111,6 +111,44 @@ TEST(gvgmap_explore, boxInACorridorAndALoop)
 		expectPerfect(explore("loop", {"--seed", seed}), "loop " + seed);
 }
 
+TEST(gvgmap_explore, aBoxBlockingTheCorridorIsADeadEnd)
+{
+	// Figure 1 (e): a box across a 3 m corridor leaves 0.3 m either side,
+	// too narrow for the robot (0.5 m). The true GVG's vertex before it,
+	// equidistant to both walls and the box (1.5 m from its face), has its
+	// branches into the gaps cut: a dead end. The robot must record it there
+	// and not squeeze on.
+	const std::string dir = freshDir("explore_blocked_world");
+	const std::string yaml = dir + "/blocked.yaml";
+	writeText(
+	    yaml,
+	    "name: blocked\n"
+	    "free_point: [3, 0]\n"
+	    "walls:\n"
+	    "  - {points: [[0, -1.5], [24, -1.5]]}\n"
+	    "  - {points: [[0, 1.5], [24, 1.5]]}\n"
+	    "  - {points: [[0, -1.5], [0, 1.5]]}\n"
+	    "  - {points: [[24, -1.5], [24, 1.5]]}\n"
+	    "obstacles:\n"
+	    "  - {type: box, center: [12, 0], size: [0.8, 2.4], height: 1.0}\n");
+	for (const std::string seed : {"1", "2", "5"})
+	{
+		std::string out;
+		expectPerfect(
+		    explore(yaml, {"--seed", seed}, 0, &out), "blocked " + seed);
+		const auto map = nlohmann::json::parse(readText(out + "/map.json"));
+		int deadEndsBeforeTheBox = 0;
+		for (const auto& n : map["nodes"])
+		{
+			const double x = n["pose"]["x"].get<double>();
+			EXPECT_LT(x, 10.5) << "blocked " << seed << ": a node past the box";
+			deadEndsBeforeTheBox +=
+			    n["type"] == "dead_end" && std::abs(x - 10.1) < 0.2 ? 1 : 0;
+		}
+		EXPECT_EQ(deadEndsBeforeTheBox, 1) << "blocked " << seed;
+	}
+}
+
 TEST(gvgmap_explore, nineLookAlikeCrossings)
 {
 	// grid3x3: 21 meet-points, 24 edges, 4 loops; re-visits must be
