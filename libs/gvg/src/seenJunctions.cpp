@@ -596,41 +596,43 @@ std::vector<TPoint2D> mergeWeakJunctions(
 	};
 	const auto isOpen = [](const TMeetPoint& n)
 	{ return n.type == laser::TMeetPointType::OpenSpace; };
-	// Whether `weak` is a shadow of `strong` (both junctions).
-	const auto shadow = [&](const TMeetPoint& weak, const TMeetPoint& strong)
-	{
-		if (weak.id == strong.id || weak.exits.size() < 3 ||
-		    strong.exits.size() < 3)
-			return false;
-		const double d = std::hypot(
-		    strong.pose.x - weak.pose.x, strong.pose.y - weak.pose.y);
-		const double ratio = static_cast<double>(ownViews(strong)) /
-		                     std::max<size_t>(ownViews(weak), 1);
-		const bool open = isOpen(weak) && isOpen(strong) && p.mergeShare > 0 &&
-		                  d < p.mergeDistance && ratio >= p.mergeShare;
-		const bool any = p.mergeAnyShare > 0 && d < p.mergeAnyDistance &&
-		                 ratio >= p.mergeAnyShare;
-		return open || any;
-	};
 	for (bool again = true; again;)
 	{
 		again = false;
+		std::vector<size_t> views;
+		for (const auto& n : g.nodes)
+			views.push_back(ownViews(n));
+		// Whether `weak` is a shadow of `strong` (both junctions).
+		const auto shadow =
+		    [&](const TMeetPoint& weak, const TMeetPoint& strong)
+		{
+			if (weak.id == strong.id || weak.exits.size() < 3 ||
+			    strong.exits.size() < 3)
+				return false;
+			const double d = std::hypot(
+			    strong.pose.x - weak.pose.x, strong.pose.y - weak.pose.y);
+			const double ratio = static_cast<double>(views[strong.id]) /
+			                     std::max<size_t>(views[weak.id], 1);
+			const bool open = isOpen(weak) && isOpen(strong) &&
+			                  p.mergeShare > 0 && d < p.mergeDistance &&
+			                  ratio >= p.mergeShare;
+			const bool any = p.mergeAnyShare > 0 && d < p.mergeAnyDistance &&
+			                 ratio >= p.mergeAnyShare;
+			return open || any;
+		};
 		// The weakest node that is the shadow of another; into the
 		// strongest such.
 		int drop = -1, keep = -1;
-		size_t dropViews = 0;
 		for (const auto& d : g.nodes)
 		{
-			if (d.exits.size() < 3 || (drop >= 0 && ownViews(d) >= dropViews))
+			if (drop >= 0 && views[d.id] >= views[drop])
 				continue;
 			int best = -1;
 			for (const auto& k : g.nodes)
-				if (shadow(d, k) &&
-				    (best < 0 || ownViews(k) > ownViews(g.nodes[best])))
+				if (shadow(d, k) && (best < 0 || views[k.id] > views[best]))
 					best = static_cast<int>(k.id);
 			if (best >= 0)
-				drop = static_cast<int>(d.id), keep = best,
-				dropViews = ownViews(d);
+				drop = static_cast<int>(d.id), keep = best;
 		}
 		if (drop < 0)
 			break;
