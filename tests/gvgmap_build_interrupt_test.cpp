@@ -54,6 +54,17 @@ pid_t spawnApp(const std::vector<std::string>& args, const std::string& errFile)
 	::_exit(127);
 }
 
+/** Bytes in the regular files of `dir` (0 if it does not exist yet). */
+uintmax_t bytesIn(const std::string& dir)
+{
+	std::error_code ec;
+	uintmax_t n = 0;
+	for (const auto& f : fs::directory_iterator(dir, ec))
+		if (f.is_regular_file(ec))
+			n += f.file_size(ec);
+	return n;
+}
+
 /** Waits up to `timeout` for the child; kills it after that.
  * \return waitpid status, or -1 on timeout. */
 int waitFor(pid_t pid, std::chrono::seconds timeout)
@@ -86,7 +97,15 @@ TEST(GvgmapBuildInterrupt, sigintWritesAPartialMap)
 	const pid_t pid =
 	    spawnApp({"--input", input, "--out", out, "--quiet"}, errFile);
 	ASSERT_GT(pid, 0);
-	std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+	// Interrupted once it is reading: its output folder holds data (the
+	// handler is installed before the folder is made). A fixed delay is
+	// not enough: on a quiet machine the whole log took less than the 1 s
+	// this test used to wait.
+	const auto reading = std::chrono::steady_clock::now();
+	while (bytesIn(out) == 0 && std::chrono::steady_clock::now() - reading <
+	                                std::chrono::seconds(60))
+		std::this_thread::sleep_for(std::chrono::milliseconds(2));
+	ASSERT_GT(bytesIn(out), 0u) << "gvgmap-build wrote nothing in 60 s";
 	ASSERT_EQ(::kill(pid, SIGINT), 0);
 	const int status = waitFor(pid, std::chrono::seconds(120));
 	ASSERT_NE(status, -1) << "gvgmap-build did not stop within 120 s";
@@ -113,7 +132,8 @@ TEST(GvgmapBuildInterrupt, sigintWritesAPartialMap)
 	EXPECT_TRUE(contains(
 	    *error, "after " + std::to_string(size_t(*objects)) + " objects"))
 	    << *error;
-	EXPECT_GT(*jsonNumber(report, "scans"), 0.0) << "nothing read in 1 s?";
+	EXPECT_GT(*jsonNumber(report, "scans"), 0.0)
+	    << "nothing read before the interrupt?";
 	EXPECT_EQ(jsonString(report, "format"), std::string("carmen"));
 
 	for (const auto& name : outputNames())
