@@ -45,7 +45,7 @@ void CGvgExplorer::addSeenJunctions()
 	const auto retype = [this](TMeetPoint& n) { exitsChanged(n, false); };
 	const auto changes = gvg::addSeenJunctions(
 	    m_graph, m_sightings, p, newCheck, bendCheck, retype);
-	log(changes);
+	logSeenJunctions(changes);
 	// Last: it shifts node ids.
 	for (const auto& at :
 	     gvg::mergeWeakJunctions(m_graph, m_sightings, p, retype))
@@ -56,7 +56,7 @@ void CGvgExplorer::addSeenJunctions()
 			    ") merged into the one seen far more often beside it");
 }
 
-void CGvgExplorer::log(const TSeenJunctionChanges& changes) const
+void CGvgExplorer::logSeenJunctions(const TSeenJunctionChanges& changes) const
 {
 	if (!logger)
 		return;

@@ -235,6 +235,18 @@ double bearingTo(const TPoint2D& from, const TPoint2D& to)
 {
 	return std::atan2(to.y - from.y, to.x - from.x);
 }
+// A node's own views: the largest of `groups` (largest first) within
+// `radius` of it.
+const TSightingGroup* ownGroupOf(
+    const std::vector<TSightingGroup>& groups, const TMeetPoint& n,
+    double radius)
+{
+	for (const auto& G : groups)
+		if (std::hypot(G.mean.x - n.pose.x, G.mean.y - n.pose.y) < radius)
+			return &G;
+	return nullptr;
+}
+
 // Edge `e`'s polyline in the odometry frame, from its end at `node`.
 std::vector<TPoint2D> wayFrom(
     const TGvgGraph& g, const TGvgEdge& e, uint32_t node)
@@ -385,15 +397,8 @@ TSeenJunctionChanges addSeenJunctions(
 		return changes;
 	const auto groups = groupSightings(sightings, p.cluster);
 	const size_t minViews = static_cast<size_t>(p.views);
-	// A node's own views: the largest group within minDistance of it.
-	auto ownGroup = [&](const TMeetPoint& n) -> const TSightingGroup*
-	{
-		for (const auto& G : groups)  // largest first
-			if (std::hypot(G.mean.x - n.pose.x, G.mean.y - n.pose.y) <
-			    p.minDistance)
-				return &G;
-		return nullptr;
-	};
+	auto ownGroup = [&](const TMeetPoint& n)
+	{ return ownGroupOf(groups, n, p.minDistance); };
 	// Bends first: a junction whose third branch was never driven and was
 	// dropped, seen with it all along, gets it back.
 	if (p.restoreBends)
@@ -588,11 +593,8 @@ std::vector<TPoint2D> mergeWeakJunctions(
 	const auto groups = groupSightings(sightings, p.cluster);
 	const auto ownViews = [&](const TMeetPoint& n) -> size_t
 	{
-		for (const auto& G : groups)  // largest first
-			if (std::hypot(G.mean.x - n.pose.x, G.mean.y - n.pose.y) <
-			    p.minDistance)
-				return G.views.size();
-		return 0;
+		const auto* own = ownGroupOf(groups, n, p.minDistance);
+		return own ? own->views.size() : 0;
 	};
 	const auto isOpen = [](const TMeetPoint& n)
 	{ return n.type == laser::TMeetPointType::OpenSpace; };

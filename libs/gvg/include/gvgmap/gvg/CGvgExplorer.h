@@ -480,10 +480,10 @@ private:
 	/** At the end: the junctions seen often beside a recorded one but
 	 * never recorded (see seen_junction_views), each inserted as a node
 	 * into the edge through the recorded one's exit towards it; bends seen
-	 * as junctions get their third branch back; last, open-space nodes
+	 * as junctions get their third branch back; last, junction nodes
 	 * beside one seen far more often are merged into it. */
 	void addSeenJunctions();
-	void log(const TSeenJunctionChanges& changes) const;
+	void logSeenJunctions(const TSeenJunctionChanges& changes) const;
 	/** Stuck away from the node it left (in a pocket of clutter it drove
 	 * into): back there over its own trail (gvg/trail.h), then on from the
 	 * node. False when the trail leads nowhere near it. */
