@@ -268,6 +268,23 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// added at the end)
 	EXPECT_GE(pairJunctions, 14);
 	{
+		// Seed 9 starts in the room south of (32.7, 11.5): the robot's first
+		// meet-point is the room's vertex, with the way it came in as a third
+		// exit. It leaves by that exit later and comes back through it
+		// having reached nothing: dropped, so the vertex is no junction (a
+		// false one on seeds 9, 16, 21 and 30 of 30 before).
+		std::string out;
+		const auto f9 = explore(
+		    maps + "Freiburg79_scan.png",
+		    {"--resolution", "0.05", "--max-time", "1200", "--seed", "9"}, -1,
+		    &out);
+		const auto map = nlohmann::json::parse(readText(out + "/map.json"));
+		EXPECT_GT(nearestJunction(map, 32.78, 7.54), 1.0);  // measured: 3.9
+		EXPECT_TRUE(f9["complete"].get<bool>());
+		EXPECT_EQ(f9["collisions"].get<int>(), 0);
+		EXPECT_EQ(f9["eval"]["junctions"]["precision"].get<double>(), 1.0);
+	}
+	{
 		// Seed 5 ends in a room whose door leaves less clearance in the
 		// seen-space grid than the robot had coming in: it must still plan
 		// its way out to the last frontiers (two rooms in the south-west,

@@ -587,6 +587,8 @@ void CGvgExplorer::arrive(
 		// Came back the way it left, having reached nothing: that exit's
 		// branch ends with no meet-point (a spur into a corner).
 		node.exits[in].explored = true;
+		if (node.exits[in].edge < 0)
+			m_cameBackExits.insert({id, node.exits[in].bearing});
 		if (logger)
 			logger(
 			    "back at node " + std::to_string(id) +

@@ -396,6 +396,26 @@ bool CGvgExplorer::isSpur(uint32_t node, int exit) const
 
 void CGvgExplorer::dropSpurExits()
 {
+	// A junction's exit the robot left by and came back through without
+	// reaching a meet-point and without an edge: no branch (a room's corner,
+	// or the way the robot came in from its start in a room: Freiburg 079's
+	// first room, recorded as a junction of three on 5 seeds of 30).
+	for (const auto& [node, bearing] : m_cameBackExits)
+	{
+		auto& n = m_graph.nodes[node];
+		const auto it = std::find_if(
+		    n.exits.begin(), n.exits.end(),
+		    [b = bearing](const TExit& e) { return e.bearing == b; });
+		if (it == n.exits.end() || it->edge >= 0 || n.exits.size() < 3)
+			continue;
+		if (logger)
+			logger(
+			    "node " + std::to_string(node) + ": exit " +
+			    std::to_string(static_cast<int>(mrpt::RAD2DEG(bearing))) +
+			    " came back through, reaching nothing: dropped");
+		n.exits.erase(it);
+		exitsChanged(n, false);
+	}
 	// Two exits of a node whose edges reach the same exit of one other node
 	// are one branch driven twice: one of them is a spur into a pocket (the
 	// robot went in, turned round or was pinned, and came out by the real

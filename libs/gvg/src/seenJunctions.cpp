@@ -598,6 +598,29 @@ std::vector<TPoint2D> mergeWeakJunctions(
 	};
 	const auto isOpen = [](const TMeetPoint& n)
 	{ return n.type == laser::TMeetPointType::OpenSpace; };
+	// As many exits, each paired with one of the other's within linkAngle.
+	const auto sameBranches = [&](const TMeetPoint& a, const TMeetPoint& b)
+	{
+		if (a.exits.size() != b.exits.size())
+			return false;
+		std::vector<bool> used(b.exits.size(), false);
+		for (const auto& e : a.exits)
+		{
+			int best = -1;
+			double bestAngle = p.linkAngle;
+			for (size_t k = 0; k < b.exits.size(); k++)
+			{
+				const double angle = std::abs(
+				    mrpt::math::wrapToPi(b.exits[k].bearing - e.bearing));
+				if (!used[k] && angle < bestAngle)
+					best = static_cast<int>(k), bestAngle = angle;
+			}
+			if (best < 0)
+				return false;
+			used[best] = true;
+		}
+		return true;
+	};
 	for (bool again = true; again;)
 	{
 		again = false;
@@ -620,7 +643,10 @@ std::vector<TPoint2D> mergeWeakJunctions(
 			                  ratio >= p.mergeShare;
 			const bool any = p.mergeAnyShare > 0 && d < p.mergeAnyDistance &&
 			                 ratio >= p.mergeAnyShare;
-			return open || any;
+			const bool same = p.mergeSameShare > 0 && d < p.mergeAnyDistance &&
+			                  ratio >= p.mergeSameShare &&
+			                  sameBranches(weak, strong);
+			return open || any || same;
 		};
 		// The weakest node that is the shadow of another; into the
 		// strongest such.

@@ -384,3 +384,52 @@ TEST(seenJunctions, aJunctionBesideOneSeenFarMoreIsMergedIntoIt)
 	TGvgGraph o = mergeScene();
 	EXPECT_TRUE(mergeWeakJunctions(o, views(30, 8), off, retype).empty());
 }
+
+TEST(seenJunctions, oneJunctionRecordedTwiceIsMergedWhenItsBranchesAgree)
+{
+	// Intel's T at (30.8, 15.5) on seed 3: a node 0.6 m off with the same
+	// three ways (west, north, south) as the one beside it, seen less.
+	const auto scene = [](std::vector<TExit> upperExits)
+	{
+		TGvgGraph g = mergeScene();
+		for (auto& n : g.nodes)
+			n.type = gvgmap::laser::TMeetPointType::TJunctionLeft;
+		g.nodes[2].pose.y = -0.2;  // 0.6 m north of node 1
+		g.nodes[2].exits = upperExits;
+		return g;
+	};
+	const auto views = [](int upper, int lower)
+	{
+		std::vector<TJunctionSighting> s;
+		for (int i = 0; i < upper; i++)
+			s.push_back(sighting(0.01 * (i % 5), -0.2, {-90, 90, 180}));
+		for (int i = 0; i < lower; i++)
+			s.push_back(sighting(0.01 * (i % 5), -0.8, {-90, 90, 180}));
+		return s;
+	};
+	const std::vector<TExit> same = {
+	    {-M_PI / 2, true, 1},
+	    {M_PI / 2 + 0.3, true, -1},
+	    {M_PI - 0.2, true, -1}};
+	TGvgGraph g = scene(same);
+	const auto merged = mergeWeakJunctions(g, views(12, 10), {}, retype);
+	ASSERT_EQ(merged.size(), 1u);
+	EXPECT_NEAR(merged[0].y, -0.8, 1e-12);  // the one seen less
+	ASSERT_EQ(g.nodes.size(), 3u);
+	EXPECT_NEAR(g.nodes[1].pose.y, -0.2, 1e-12);
+	EXPECT_EQ(g.nodes[1].exits.size(), 3u);
+	// Branches that disagree (east instead of north: two junctions side by
+	// side), or the rule off: both stay.
+	TGvgGraph other =
+	    scene({{-M_PI / 2, true, 1}, {0, true, -1}, {M_PI - 0.2, true, -1}});
+	EXPECT_TRUE(mergeWeakJunctions(other, views(12, 10), {}, retype).empty());
+	EXPECT_EQ(other.nodes.size(), 4u);
+	TSeenJunctionParams off;
+	off.mergeSameShare = 0;
+	TGvgGraph h = scene(same);
+	EXPECT_TRUE(mergeWeakJunctions(h, views(12, 10), off, retype).empty());
+	// Farther than mergeAnyDistance (1.0 m): both stay.
+	TGvgGraph far = scene(same);
+	far.nodes[2].pose.y = 0.3;
+	EXPECT_TRUE(mergeWeakJunctions(far, views(12, 10), {}, retype).empty());
+}

@@ -291,6 +291,9 @@ private:
 	/** (node, exit) -> departures through another exit instead */
 	std::map<std::pair<int, int>, int> m_exitFailures;
 	std::set<std::pair<uint32_t, int>> m_avoidExits;  //!< given up
+	/** (node, exit bearing) left and come back through with no meet-point
+	 * reached: dropped at the end (dropSpurExits()) */
+	std::set<std::pair<uint32_t, double>> m_cameBackExits;
 	mrpt::math::TPoint2D m_lastNodePos;
 	double m_travelled = 0;  //!< since the last node [m]
 	double m_sinceFix = 0;   //!< [m] driven since the last re-localisation
@@ -425,8 +428,10 @@ private:
 	void beginFrontierMode(int replansUsed);
 	/** The end: nothing left to explore (or nothing reachable). */
 	void stop();
-	/** At the end: of two exits of a node leading the same way into one
-	 * exit of another node, a pocket (isSpur()) is dropped. */
+	/** At the end: an exit of a junction node that the robot left by and
+	 * came back through, reaching nothing, is dropped; of two exits of a
+	 * node leading the same way into one exit of another node, a pocket
+	 * (isSpur()) is dropped. */
 	void dropSpurExits();
 	/** Whether the seen free space along an exit ends within the node's
 	 * clearance + 0.6 m: a pocket of the node's disc, no branch. */

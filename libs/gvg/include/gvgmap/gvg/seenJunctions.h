@@ -102,6 +102,10 @@ struct TSeenJunctionParams
 	/** The same for any two junction nodes (0: never) */
 	double mergeAnyShare = 5.0;
 	double mergeAnyDistance = 1.0;  //!< [m]
+	/** The same within mergeAnyDistance for two junction nodes with the
+	 * same branches (as many exits, paired within linkAngle), one with
+	 * mergeSameShare times the other's views (0: never) */
+	double mergeSameShare = 1.0;
 };
 
 /** Whether branch `exit` of node `node` of `g` (its other exits set) can be
@@ -155,7 +159,10 @@ void mergeNodes(TGvgGraph& g, uint32_t keep, uint32_t drop, double linkAngle);
  *    (30.2, 28.0));
  *  - any two within mergeAnyDistance, with mergeAnyShare times the views: a
  *    junction recorded 0.6-0.7 m off beside the one added where it was
- *    seen most (addSeenJunctions()).
+ *    seen most (addSeenJunctions());
+ *  - any two within mergeAnyDistance with the same branches (as many exits,
+ *    paired within linkAngle) and mergeSameShare times the views: one
+ *    junction recorded twice, 0.6 m apart (Intel's T at (30.8, 15.5)).
  * Returns the positions (odometry frame) of the nodes merged away;
  * `retype` is called on the nodes kept. */
 std::vector<mrpt::math::TPoint2D> mergeWeakJunctions(
