@@ -285,6 +285,19 @@ TEST(gvgmap_explore, realBuildingMaps)
 		EXPECT_EQ(f9["eval"]["junctions"]["precision"].get<double>(), 1.0);
 	}
 	{
+		// Seed 28: a look round that found the GVG going on to a farther end
+		// left its flag set until the robot left a node, and the next room's
+		// end (south of (20.7, 11.3)) was not looked round at: junction
+		// recall 0.82 before every room end was looked round at.
+		const auto f28 = explore(
+		    maps + "Freiburg79_scan.png",
+		    {"--resolution", "0.05", "--max-time", "1200", "--seed", "28"}, -1);
+		EXPECT_TRUE(f28["complete"].get<bool>());
+		EXPECT_EQ(f28["collisions"].get<int>(), 0);
+		EXPECT_GE(  // measured: 1.00
+		    f28["eval"]["junctions"]["recall"].get<double>(), 0.95);
+	}
+	{
 		// Seed 5 ends in a room whose door leaves less clearance in the
 		// seen-space grid than the robot had coming in: it must still plan
 		// its way out to the last frontiers (two rooms in the south-west,

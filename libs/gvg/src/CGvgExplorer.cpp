@@ -606,10 +606,14 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		if (ready)
 			m_candidate->exits = exitsOf(*m_candidate, pose);
 		// A room's end seen from its door: half of the room is behind the
-		// robot (the GVG may go on round a door leaf). Look round first;
-		// once per edge (one end seen from the other goes on to the first).
+		// robot (the GVG may go on round a door leaf). Look round first, at
+		// every such end: the look at an end the GVG went on to cannot send
+		// the robot on again (one end seen from the other would go on to the
+		// first), but can find the junction where the way in meets the room's
+		// axis. (Once per edge before: the flag, left set until the robot
+		// left a node, also kept it from looking round at the next room.)
 		if (ready && m_candidate->deadEnd &&
-		    m_candidate->clearance >= kLookClearance && !m_passedThrough)
+		    m_candidate->clearance >= kLookClearance)
 		{
 			m_look = *m_candidate;
 			m_lookDeadEnds.clear();

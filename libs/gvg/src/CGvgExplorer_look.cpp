@@ -125,9 +125,10 @@ void CGvgExplorer::lookStep(
 		    axis);
 	}
 	const auto axis = axisJunction(node, pose);
-	if (ends.size() == 1 && !axis)
+	if (ends.size() == 1 && !axis && !m_passedThrough)
 	{
 		// No node here: the GVG goes on (round a door leaf) to that end.
+		// Once per edge: from that end, this one would be the end beyond.
 		m_lookedThrough.push_back(node.position);
 		m_passedThrough = true;
 		m_heading = bearing({pose.x, pose.y}, ends.front());

@@ -343,8 +343,14 @@ bool CGvgExplorer::enclosedDeadEnd(
 double CGvgExplorer::arrivalBearing(
     const TPoint2D& at, const TPose2D& pose) const
 {
-	const size_t kIn =
-	    firstOutside(m_edgePath, 0, at, m_opts.exit_circle_radius, true);
+	const double r = m_opts.exit_circle_radius;
+	// A node recorded away from the robot (where a room's way in meets its
+	// axis, seen from the room's end): the way in is where the path last came
+	// into its circle, not the way to the robot.
+	if (!m_edgePath.empty() && (m_edgePath.back() - at).norm() >= r)
+		if (const auto entry = lastEntry(m_edgePath, at, r))
+			return bearing(at, *entry);
+	const size_t kIn = firstOutside(m_edgePath, 0, at, r, true);
 	return kIn != kNotFound ? bearing(at, m_edgePath[kIn])
 	                        : wrapToPi(pose.phi + M_PI);
 }
