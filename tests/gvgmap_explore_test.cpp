@@ -3,6 +3,8 @@
  * GVG topology and every meet-point within 0.5 m; the real building maps of
  * ../shared (complete, no collision, coverage, junction precision/recall
  * floors below the measured values; README, Results). */
+#include <mrpt/core/bits_math.h>
+#include <mrpt/math/wrap2pi.h>
 #include <algorithm>
 #include <cctype>
 #include <nlohmann/json.hpp>
@@ -36,6 +38,25 @@ double nearestJunction(const nlohmann::json& map, double x, double y)
 			                 node["pose"]["x"].get<double>() - x,
 			                 node["pose"]["y"].get<double>() - y));
 	return nearest;
+}
+// [deg] the smallest angle between two exits of the junction node within
+// 0.5 m of (x, y); 360 when there is none.
+double minExitSeparation(const nlohmann::json& map, double x, double y)
+{
+	double least = 360;
+	for (const auto& node : map["nodes"])
+		if (node["degree"].get<int>() >= 3 &&
+		    std::hypot(
+		        node["pose"]["x"].get<double>() - x,
+		        node["pose"]["y"].get<double>() - y) < 0.5)
+			for (const auto& a : node["exits"])
+				for (const auto& b : node["exits"])
+					if (&a != &b)
+						least = std::min(
+						    least, mrpt::RAD2DEG(std::abs(mrpt::math::wrapToPi(
+						               a["bearing"].get<double>() -
+						               b["bearing"].get<double>()))));
+	return least;
 }
 nlohmann::json explore(
     const std::string& name, const std::vector<std::string>& extra,
@@ -350,6 +371,17 @@ TEST(gvgmap_explore, realBuildingMaps)
 		// the way in meet the axis (it was missed on every seed before).
 		for (const auto& [tx, ty] : {std::pair{33.93, 9.18}, {11.10, 32.60}})
 			offCentreJunctions += nearestJunction(map, tx, ty) < 0.5 ? 1 : 0;
+		// Each of these junctions has the way in as an exit, not a second
+		// way to the room's end the robot looked round from (1 deg apart at
+		// (11.1, 32.6) before; measured now: 72 deg or more).
+		for (const auto& [tx, ty] :
+		     {std::pair{4.97, 24.83},
+		      {31.78, 3.60},
+		      {25.12, 3.60},
+		      {33.93, 9.18},
+		      {11.10, 32.60}})
+			EXPECT_GT(minExitSeparation(map, tx, ty), 60.0)
+			    << "seed " << seed << " at " << tx << ", " << ty;
 		// Two pairs of junctions 0.6 and 1.2 m apart, one node each before
 		// the junctions seen but not recorded were added at the end.
 		for (const auto& [tx, ty] :
