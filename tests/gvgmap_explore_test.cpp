@@ -274,6 +274,11 @@ TEST(gvgmap_explore, realBuildingMaps)
 		      {24.83, 11.49}})
 			pairJunctions += nearestJunction(map, tx, ty) < 0.5 ? 1 : 0;
 		westEndJunctions += nearestJunction(map, 6.1, 11.4) < 0.8 ? 1 : 0;
+		// The room north of (32.7, 11.5): on seed 2 the look from its door
+		// took the way in's end for a dead end and went on to the west end;
+		// the look there sees the junction (wayInJunction()). Measured:
+		// 0.05-0.08 m on all three (missed on seed 2 before).
+		EXPECT_LT(nearestJunction(map, 32.73, 14.70), 0.3) << "seed " << seed;
 		EXPECT_EQ(f["collisions"].get<int>(), 0) << "seed " << seed;
 		EXPECT_TRUE(f["complete"].get<bool>()) << "seed " << seed;
 		EXPECT_GT(f["coverage"].get<double>(), 0.97)  // measured: 1.00

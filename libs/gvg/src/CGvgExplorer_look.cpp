@@ -124,7 +124,9 @@ void CGvgExplorer::lookStep(
 		                  : "dead ends beyond at" + seen) +
 		    axis);
 	}
-	const auto axis = axisJunction(node, pose);
+	auto axis = axisJunction(node, pose);
+	if (!axis && m_passedThrough)
+		axis = wayInJunction(node);
 	if (ends.size() == 1 && !axis && !m_passedThrough)
 	{
 		// No node here: the GVG goes on (round a door leaf) to that end.
@@ -257,6 +259,42 @@ std::optional<CGvgExplorer::TCandidate> CGvgExplorer::axisJunction(
 		best = j;
 	}
 	return best;
+}
+
+std::optional<CGvgExplorer::TCandidate> CGvgExplorer::wayInJunction(
+    const TCandidate& end) const
+{
+	// The first look, seen from the door, took the way in's end for a dead
+	// end and found the GVG going on to this end (Freiburg 079's room at
+	// (32.7, 14.7) on seed 2: the room's short east part was out of sight
+	// and no axis end was seen from here). The junction this look sees
+	// there, the way in coming into it from across the way here, is where
+	// the way in meets the room's axis; the axis goes on beyond it. If it
+	// does not (a corner), the robot comes back through that exit having
+	// reached nothing and the exit is dropped at the end (dropSpurExits()).
+	if (m_lookedThrough.empty())
+		return std::nullopt;
+	const TPoint2D first = m_lookedThrough.back();
+	for (const auto& [q, n] : m_lookJunctions)
+	{
+		if (n < kLookViews || (q - first).norm() >= kAxisSnap ||
+		    (q - end.position).norm() < kAxisEndMin)
+			continue;
+		const auto into = lastEntry(m_edgePath, q, kAxisWayInto);
+		if (!into)
+			continue;
+		const double toEnd = bearing(q, end.position);
+		const double wayIn = bearing(q, *into);
+		if (std::abs(std::sin(wayIn - toEnd)) < std::sin(kAxisAcross))
+			continue;
+		TCandidate j = end;
+		j.position = q;
+		j.deadEnd = false;
+		j.seenExits = {toEnd};
+		j.exits = {toEnd, wayIn, wrapToPi(toEnd + M_PI)};
+		return j;
+	}
+	return std::nullopt;
 }
 
 }  // namespace gvgmap::gvg

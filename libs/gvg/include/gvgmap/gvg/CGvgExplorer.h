@@ -318,6 +318,10 @@ private:
 	 * `end` saw the axis's two ends either side (else nullopt). */
 	std::optional<TCandidate> axisJunction(
 	    const TCandidate& end, const mrpt::math::TPose2D& pose) const;
+	/** At the end a look sent the robot on to: the junction the look sees
+	 * beside where the first look was, which the way in came into from
+	 * across (the room's axis goes on beyond it, unexplored), or nullopt. */
+	std::optional<TCandidate> wayInJunction(const TCandidate& end) const;
 	/** Where a look found the GVG going on (odometry frame): no dead end
 	 * there any more. */
 	std::vector<mrpt::math::TPoint2D> m_lookedThrough;
