@@ -235,6 +235,36 @@ double bearingTo(const TPoint2D& from, const TPoint2D& to)
 {
 	return std::atan2(to.y - from.y, to.x - from.x);
 }
+// Whether bearings `a` and `b` are the same ways: as many, each of `a`
+// paired with one of `b` within `angle`.
+bool sameWays(
+    const std::vector<double>& a, const std::vector<double>& b, double angle)
+{
+	if (a.size() != b.size())
+		return false;
+	std::vector<bool> used(b.size(), false);
+	for (double x : a)
+	{
+		int best = -1;
+		double bestAngle = angle;
+		for (size_t k = 0; k < b.size(); k++)
+			if (const double d = off(b[k], x); !used[k] && d < bestAngle)
+				best = static_cast<int>(k), bestAngle = d;
+		if (best < 0)
+			return false;
+		used[best] = true;
+	}
+	return true;
+}
+
+std::vector<double> exitBearings(const TMeetPoint& n)
+{
+	std::vector<double> b;
+	for (const auto& e : n.exits)
+		b.push_back(e.bearing);
+	return b;
+}
+
 // A node's own views: the largest of `groups` (largest first) within
 // `radius` of it.
 const TSightingGroup* ownGroupOf(
@@ -410,31 +440,71 @@ TSeenJunctionChanges addSeenJunctions(
 				        g, static_cast<uint32_t>(i), sightings, own->views, p,
 				        bendCheck, retype))
 					changes.bends.push_back(static_cast<uint32_t>(i));
-	for (const auto& G : groups)
+	// Until none is added: a junction beside one added in this pass (the
+	// groups go largest first) is judged from that one (Intel's hall fork
+	// (14.1, 10.2), beyond the open-space vertex (13.8, 9.7) from the T
+	// junction (12.7, 10.0)).
+	for (size_t before = 0, pass = 0;
+	     pass == 0 || changes.added.size() > before; pass++)
 	{
-		if (G.views.size() < minViews)
-			break;
-		int near = -1;
-		double nearD = std::numeric_limits<double>::infinity();
-		for (const auto& n : g.nodes)
-			if (const double d =
-			        std::hypot(n.pose.x - G.mean.x, n.pose.y - G.mean.y);
-			    d < nearD)
+		before = changes.added.size();
+		for (const auto& G : groups)
+		{
+			if (G.views.size() < minViews)
+				break;
+			int near = -1;
+			double nearD = std::numeric_limits<double>::infinity();
+			for (const auto& n : g.nodes)
+				if (const double d =
+				        std::hypot(n.pose.x - G.mean.x, n.pose.y - G.mean.y);
+				    d < nearD)
+				{
+					nearD = d;
+					near = static_cast<int>(n.id);
+				}
+			// Near enough to have been taken for it, and seen about as often.
+			if (near < 0 || nearD > p.maxDistance ||
+			    g.nodes[near].exits.size() < 3)
+				continue;
+			const auto* own = ownGroup(g.nodes[near]);
+			if (nearD < p.minDistance)
 			{
-				nearD = d;
-				near = static_cast<int>(n.id);
+				// Nearer only as another junction: as many ways as the node's
+				// exits but other ones, and seen at least as often as the
+				// node's own junction (the largest group near it with its
+				// ways). Intel's hall fork (14.1, 10.2), 0.5 m from the
+				// open-space vertex beside it.
+				const auto exits = exitBearings(g.nodes[near]);
+				const auto ways = voteBranches(
+				    sightings, G.views, p.views, p.branchShare, p.branchAngle);
+				if (nearD < p.minDistanceOtherWays || !ways ||
+				    ways->size() != exits.size() ||
+				    sameWays(*ways, exits, p.linkAngle))
+					continue;
+				size_t ownViews = 0;
+				for (const auto& H : groups)
+					if (&H != &G &&
+					    std::hypot(
+					        H.mean.x - g.nodes[near].pose.x,
+					        H.mean.y - g.nodes[near].pose.y) < p.minDistance)
+						if (const auto w = voteBranches(
+						        sightings, H.views, p.views, p.branchShare,
+						        p.branchAngle);
+						    w && sameWays(*w, exits, p.linkAngle))
+						{
+							ownViews = H.views.size();
+							break;  // largest first
+						}
+				if (G.views.size() < ownViews)
+					continue;
 			}
-		// Near enough to have been taken for it, and seen about as often.
-		if (near < 0 || nearD < p.minDistance || nearD > p.maxDistance ||
-		    g.nodes[near].exits.size() < 3)
-			continue;
-		const auto* own = ownGroup(g.nodes[near]);
-		if (G.views.size() < p.share * (own ? own->views.size() : 1))
-			continue;
-		if (const auto id = addJunction(
-		        g, static_cast<uint32_t>(near), G.mean, sightings, G.views, p,
-		        newCheck, retype))
-			changes.added.push_back(*id);
+			else if (G.views.size() < p.share * (own ? own->views.size() : 1))
+				continue;
+			if (const auto id = addJunction(
+			        g, static_cast<uint32_t>(near), G.mean, sightings, G.views,
+			        p, newCheck, retype))
+				changes.added.push_back(*id);
+		}
 	}
 	// Junctions placed off: beside a junction node whose own views are few,
 	// a group seen relocateShare times as often, no node near it, all its
@@ -598,29 +668,6 @@ std::vector<TPoint2D> mergeWeakJunctions(
 	};
 	const auto isOpen = [](const TMeetPoint& n)
 	{ return n.type == laser::TMeetPointType::OpenSpace; };
-	// As many exits, each paired with one of the other's within linkAngle.
-	const auto sameBranches = [&](const TMeetPoint& a, const TMeetPoint& b)
-	{
-		if (a.exits.size() != b.exits.size())
-			return false;
-		std::vector<bool> used(b.exits.size(), false);
-		for (const auto& e : a.exits)
-		{
-			int best = -1;
-			double bestAngle = p.linkAngle;
-			for (size_t k = 0; k < b.exits.size(); k++)
-			{
-				const double angle = std::abs(
-				    mrpt::math::wrapToPi(b.exits[k].bearing - e.bearing));
-				if (!used[k] && angle < bestAngle)
-					best = static_cast<int>(k), bestAngle = angle;
-			}
-			if (best < 0)
-				return false;
-			used[best] = true;
-		}
-		return true;
-	};
 	for (bool again = true; again;)
 	{
 		again = false;
@@ -643,9 +690,10 @@ std::vector<TPoint2D> mergeWeakJunctions(
 			                  ratio >= p.mergeShare;
 			const bool any = p.mergeAnyShare > 0 && d < p.mergeAnyDistance &&
 			                 ratio >= p.mergeAnyShare;
-			const bool same = p.mergeSameShare > 0 && d < p.mergeAnyDistance &&
-			                  ratio >= p.mergeSameShare &&
-			                  sameBranches(weak, strong);
+			const bool same =
+			    p.mergeSameShare > 0 && d < p.mergeAnyDistance &&
+			    ratio >= p.mergeSameShare &&
+			    sameWays(exitBearings(weak), exitBearings(strong), p.linkAngle);
 			return open || any || same;
 		};
 		// The weakest node that is the shadow of another; into the

@@ -433,3 +433,66 @@ TEST(seenJunctions, oneJunctionRecordedTwiceIsMergedWhenItsBranchesAgree)
 	far.nodes[2].pose.y = 0.3;
 	EXPECT_TRUE(mergeWeakJunctions(far, views(12, 10), {}, retype).empty());
 }
+
+TEST(seenJunctions, aJunctionBesideOneAddedIsJudgedFromIt)
+{
+	// Intel's hall fork: a T junction node A, its edge east; a junction J1
+	// seen 1 m on (the same ways as A) and another, J2, 0.45 m north of J1
+	// with other ways, seen most. J2's way back does not point at A, so it
+	// is judged from J1 once J1 is added, in a second pass; it is nearer
+	// than minDistance to J1 but as another junction, seen at least as
+	// often as J1.
+	const auto scene = []
+	{
+		TGvgGraph g;
+		g.nodes.resize(2);
+		g.nodes[0].id = 0;
+		g.nodes[0].pose = TPose2D(0, 0, 0);
+		g.nodes[0].exits = {
+		    {0, true, 0}, {M_PI / 2, true, -1}, {M_PI, true, -1}};
+		g.nodes[1].id = 1;
+		g.nodes[1].pose = TPose2D(4, 0, 0);
+		g.nodes[1].exits = {{M_PI, true, 0}};
+		for (auto& n : g.nodes)
+			n.type = gvgmap::laser::TMeetPointType::TJunctionLeft;
+		TGvgEdge e;
+		e.id = 0;
+		e.from = 0;
+		e.to = 1;
+		e.length = 4;
+		e.polyline = {{0, 0}, {2, 0}, {4, 0}};
+		e.relPose.mean = mrpt::poses::CPose2D(4, 0, 0);
+		g.edges.push_back(e);
+		return g;
+	};
+	const auto views = [](int j2)
+	{
+		std::vector<TJunctionSighting> s;
+		for (int i = 0; i < 20; i++)
+			s.push_back(sighting(0.01 * (i % 5), 0, {0, 90, 180}));
+		for (int i = 0; i < 30; i++)
+			s.push_back(sighting(1.0 + 0.01 * (i % 5), 0, {180, 0, 90}));
+		for (int i = 0; i < j2; i++)
+			s.push_back(sighting(1.0 + 0.01 * (i % 5), 0.45, {-90, 30, 150}));
+		return s;
+	};
+	TGvgGraph g = scene();
+	const auto c = addSeenJunctions(g, views(40), {}, {}, {}, retype);
+	ASSERT_EQ(c.added.size(), 2u);
+	ASSERT_EQ(g.nodes.size(), 4u);
+	EXPECT_NEAR(g.nodes[2].pose.x, 1.02, 1e-9);  // J1, on the edge
+	EXPECT_NEAR(g.nodes[2].pose.y, 0.0, 1e-9);
+	EXPECT_NEAR(g.nodes[3].pose.y, 0.45, 1e-9);  // J2, beside J1
+	EXPECT_EQ(g.edges[0].from, 2u);              // the edge now from J1
+	// J2 seen less often than J1: only J1.
+	TGvgGraph h = scene();
+	EXPECT_EQ(
+	    addSeenJunctions(h, views(25), {}, {}, {}, retype).added.size(), 1u);
+	// J2 with J1's ways: the same junction, not added.
+	auto same = views(40);
+	for (auto& v : same)
+		if (v.at.y > 0.4)
+			v.branches = {M_PI, 0, M_PI / 2};
+	TGvgGraph k = scene();
+	EXPECT_EQ(addSeenJunctions(k, same, {}, {}, {}, retype).added.size(), 1u);
+}

@@ -81,6 +81,9 @@ struct TSeenJunctionParams
 	int views = 5;
 	double cluster = 0.3;      //!< [m] sightings of one place
 	double minDistance = 0.5;  //!< [m] from the nearest recorded node
+	/** [m] the same for a group whose ways are others than that node's
+	 * exits, seen at least as often as the node's own (0.3: cluster) */
+	double minDistanceOtherWays = 0.3;
 	double maxDistance = 1.5;  //!< [m] idem (the re-visit gate + cluster)
 	/** Views it needs, as a share of the nearest node's own (its group) */
 	double share = 0.5;
