@@ -636,6 +636,7 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		{
 			if (passed)
 			{
+				m_droppedJunctions.push_back(m_candidate->position);
 				if (logger)
 					logger(
 					    "junction at (" +

@@ -44,7 +44,8 @@ void CGvgExplorer::addSeenJunctions()
 	{ return !frontierBeyond(n, exit) && !isSpur(n, exit); };
 	const auto retype = [this](TMeetPoint& n) { exitsChanged(n, false); };
 	const auto changes = gvg::addSeenJunctions(
-	    m_graph, m_sightings, p, newCheck, bendCheck, retype);
+	    m_graph, m_sightings, p, newCheck, bendCheck, retype,
+	    m_droppedJunctions);
 	logSeenJunctions(changes);
 	// Last: it shifts node ids.
 	for (const auto& at :

@@ -420,7 +420,8 @@ TSeenJunctionChanges addSeenJunctions(
     TGvgGraph& g, const std::vector<TJunctionSighting>& sightings,
     const TSeenJunctionParams& p, const TBranchCheck& newCheck,
     const TBranchCheck& bendCheck,
-    const std::function<void(TMeetPoint&)>& retype)
+    const std::function<void(TMeetPoint&)>& retype,
+    const std::vector<TPoint2D>& dropped)
 {
 	TSeenJunctionChanges changes;
 	if (p.views <= 0 || sightings.empty())
@@ -462,9 +463,18 @@ TSeenJunctionChanges addSeenJunctions(
 					nearD = d;
 					near = static_cast<int>(n.id);
 				}
-			// Near enough to have been taken for it, and seen about as often.
-			if (near < 0 || nearD > p.maxDistance ||
-			    g.nodes[near].exits.size() < 3)
+			// Near enough to have been taken for it (or a candidate dropped
+			// there, then none of its branches into a pocket: Freiburg 079's
+			// corridor end at (6.1, 11.4), a bend beside one), and seen about
+			// as often.
+			const bool wasCandidate = std::any_of(
+			    dropped.begin(), dropped.end(),
+			    [&](const TPoint2D& q)
+			    { return (q - G.mean).norm() < p.candidateRadius; });
+			const double maxD =
+			    wasCandidate ? std::max(p.maxDistance, p.candidateMaxDistance)
+			                 : p.maxDistance;
+			if (near < 0 || nearD > maxD || g.nodes[near].exits.size() < 3)
 				continue;
 			const auto* own = ownGroup(g.nodes[near]);
 			if (nearD < p.minDistance)
@@ -498,11 +508,13 @@ TSeenJunctionChanges addSeenJunctions(
 				if (G.views.size() < ownViews)
 					continue;
 			}
-			else if (G.views.size() < p.share * (own ? own->views.size() : 1))
+			else if (
+			    !wasCandidate &&
+			    G.views.size() < p.share * (own ? own->views.size() : 1))
 				continue;
 			if (const auto id = addJunction(
 			        g, static_cast<uint32_t>(near), G.mean, sightings, G.views,
-			        p, newCheck, retype))
+			        p, nearD > p.maxDistance ? bendCheck : newCheck, retype))
 				changes.added.push_back(*id);
 		}
 	}

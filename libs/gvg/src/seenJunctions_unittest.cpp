@@ -496,3 +496,60 @@ TEST(seenJunctions, aJunctionBesideOneAddedIsJudgedFromIt)
 	TGvgGraph k = scene();
 	EXPECT_EQ(addSeenJunctions(k, same, {}, {}, {}, retype).added.size(), 1u);
 }
+
+TEST(seenJunctions, aJunctionWhereTheRobotDroppedACandidateIsAddedFromFarther)
+{
+	// Intel's (26.4, 28.9) on seed 4: the robot drove past a junction
+	// candidate without enough branch votes; its views lie 1.8 m from the
+	// nearest node, beyond maxDistance, and are fewer than half of that
+	// node's own.
+	const auto scene = []
+	{
+		TGvgGraph g;
+		g.nodes.resize(2);
+		g.nodes[0].id = 0;
+		g.nodes[0].pose = TPose2D(0, 0, 0);
+		g.nodes[0].exits = {
+		    {0, true, 0}, {M_PI / 2, true, -1}, {M_PI, true, -1}};
+		g.nodes[1].id = 1;
+		g.nodes[1].pose = TPose2D(5, 0, 0);
+		g.nodes[1].exits = {{M_PI, true, 0}};
+		for (auto& n : g.nodes)
+			n.type = gvgmap::laser::TMeetPointType::TJunctionLeft;
+		TGvgEdge e;
+		e.id = 0;
+		e.from = 0;
+		e.to = 1;
+		e.length = 5;
+		e.polyline = {{0, 0}, {2.5, 0}, {5, 0}};
+		e.relPose.mean = mrpt::poses::CPose2D(5, 0, 0);
+		g.edges.push_back(e);
+		return g;
+	};
+	std::vector<TJunctionSighting> s;
+	for (int i = 0; i < 100; i++)
+		s.push_back(sighting(0.01 * (i % 5), 0, {0, 90, 180}));
+	for (int i = 0; i < 30; i++)
+		s.push_back(sighting(1.8 + 0.01 * (i % 5), 0, {180, 0, -90}));
+	TGvgGraph g = scene();
+	EXPECT_TRUE(addSeenJunctions(g, s, {}, {}, {}, retype).added.empty());
+	const auto c = addSeenJunctions(g, s, {}, {}, {}, retype, {{1.9, 0.1}});
+	ASSERT_EQ(c.added.size(), 1u);
+	EXPECT_NEAR(g.nodes[c.added[0]].pose.x, 1.82, 1e-9);
+	EXPECT_EQ(g.nodes[c.added[0]].exits.size(), 3u);
+	// A candidate dropped elsewhere, or the bend check refusing the third
+	// branch (a pocket): not added.
+	TGvgGraph h = scene();
+	EXPECT_TRUE(
+	    addSeenJunctions(h, s, {}, {}, {}, retype, {{3.0, 0}}).added.empty());
+	const auto no = [](const TGvgGraph&, uint32_t, int) { return false; };
+	TGvgGraph k = scene();
+	EXPECT_TRUE(
+	    addSeenJunctions(k, s, {}, {}, no, retype, {{1.9, 0.1}}).added.empty());
+	// Up to candidateMaxDistance (3 m) only.
+	TSeenJunctionParams nearer;
+	nearer.candidateMaxDistance = 1.7;
+	TGvgGraph m = scene();
+	EXPECT_TRUE(addSeenJunctions(m, s, nearer, {}, {}, retype, {{1.9, 0.1}})
+	                .added.empty());
+}

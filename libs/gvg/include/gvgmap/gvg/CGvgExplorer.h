@@ -294,6 +294,9 @@ private:
 	/** (node, exit bearing) left and come back through with no meet-point
 	 * reached: dropped at the end (dropSpurExits()) */
 	std::set<std::pair<uint32_t, double>> m_cameBackExits;
+	/** Junction candidates driven past without enough branch votes: the
+	 * junctions seen there may be added from farther away at the end */
+	std::vector<mrpt::math::TPoint2D> m_droppedJunctions;
 	mrpt::math::TPoint2D m_lastNodePos;
 	double m_travelled = 0;  //!< since the last node [m]
 	double m_sinceFix = 0;   //!< [m] driven since the last re-localisation

@@ -84,7 +84,11 @@ struct TSeenJunctionParams
 	/** [m] the same for a group whose ways are others than that node's
 	 * exits, seen at least as often as the node's own (0.3: cluster) */
 	double minDistanceOtherWays = 0.3;
-	double maxDistance = 1.5;  //!< [m] idem (the re-visit gate + cluster)
+	/** [m] the same as maxDistance, within candidateRadius of a junction
+	 * candidate the robot dropped (0: as maxDistance) */
+	double candidateMaxDistance = 3.0;
+	double candidateRadius = 0.5;  //!< [m]
+	double maxDistance = 1.5;      //!< [m] idem (the re-visit gate + cluster)
 	/** Views it needs, as a share of the nearest node's own (its group) */
 	double share = 0.5;
 	double branchShare = 0.4;  //!< of the views with branches
@@ -132,7 +136,14 @@ struct TSeenJunctionChanges
  *    and 3 or 4 branches, one back to it (linkAngle), that node's exit
  *    towards it, and one along which the edge through that exit goes on
  *    (linkBeyond beyond the group), becomes a node inserted into that edge
- *    (insertJunction()) if `newCheck` allows each of its other branches;
+ *    (insertJunction()) if `newCheck` allows each of its other branches.
+ *    From minDistanceOtherWays on instead of minDistance when its branches
+ *    are as many as the node's exits but other ways, and it is seen at
+ *    least as often as the node's own group with its ways; up to
+ *    candidateMaxDistance instead of maxDistance within candidateRadius of
+ *    one of `dropped` (where the robot saw a junction candidate and drove
+ *    past it without enough branch votes). Repeated until no group is
+ *    added: a junction beyond one added is judged from it;
  *  - a junction node beside a group seen relocateShare times as often as
  *    its own views, minDistance to maxDistance away, no node within
  *    minDistance of it, whose branches all match the node's exits
@@ -142,7 +153,8 @@ TSeenJunctionChanges addSeenJunctions(
     TGvgGraph& g, const std::vector<TJunctionSighting>& sightings,
     const TSeenJunctionParams& params, const TBranchCheck& newCheck,
     const TBranchCheck& bendCheck,
-    const std::function<void(TMeetPoint&)>& retype);
+    const std::function<void(TMeetPoint&)>& retype,
+    const std::vector<mrpt::math::TPoint2D>& dropped = {});
 
 /** Merges node `drop` into node `keep` (both in `g`): the edges between
  * them are removed, drop's other edges end at keep instead (relative poses
