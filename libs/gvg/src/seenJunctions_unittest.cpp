@@ -434,6 +434,34 @@ TEST(seenJunctions, oneJunctionRecordedTwiceIsMergedWhenItsBranchesAgree)
 	EXPECT_TRUE(mergeWeakJunctions(far, views(12, 10), {}, retype).empty());
 }
 
+namespace
+{
+// A T junction node at the origin (exits east, north, west) whose edge
+// goes straight east to a dead end `length` away.
+TGvgGraph teeWithEdgeEast(double length)
+{
+	TGvgGraph g;
+	g.nodes.resize(2);
+	g.nodes[0].id = 0;
+	g.nodes[0].pose = TPose2D(0, 0, 0);
+	g.nodes[0].exits = {{0, true, 0}, {M_PI / 2, true, -1}, {M_PI, true, -1}};
+	g.nodes[1].id = 1;
+	g.nodes[1].pose = TPose2D(length, 0, 0);
+	g.nodes[1].exits = {{M_PI, true, 0}};
+	for (auto& n : g.nodes)
+		n.type = gvgmap::laser::TMeetPointType::TJunctionLeft;
+	TGvgEdge e;
+	e.id = 0;
+	e.from = 0;
+	e.to = 1;
+	e.length = length;
+	e.polyline = {{0, 0}, {length / 2, 0}, {length, 0}};
+	e.relPose.mean = mrpt::poses::CPose2D(length, 0, 0);
+	g.edges.push_back(e);
+	return g;
+}
+}  // namespace
+
 TEST(seenJunctions, aJunctionBesideOneAddedIsJudgedFromIt)
 {
 	// Intel's hall fork: a T junction node A, its edge east; a junction J1
@@ -442,29 +470,7 @@ TEST(seenJunctions, aJunctionBesideOneAddedIsJudgedFromIt)
 	// is judged from J1 once J1 is added, in a second pass; it is nearer
 	// than minDistance to J1 but as another junction, seen at least as
 	// often as J1.
-	const auto scene = []
-	{
-		TGvgGraph g;
-		g.nodes.resize(2);
-		g.nodes[0].id = 0;
-		g.nodes[0].pose = TPose2D(0, 0, 0);
-		g.nodes[0].exits = {
-		    {0, true, 0}, {M_PI / 2, true, -1}, {M_PI, true, -1}};
-		g.nodes[1].id = 1;
-		g.nodes[1].pose = TPose2D(4, 0, 0);
-		g.nodes[1].exits = {{M_PI, true, 0}};
-		for (auto& n : g.nodes)
-			n.type = gvgmap::laser::TMeetPointType::TJunctionLeft;
-		TGvgEdge e;
-		e.id = 0;
-		e.from = 0;
-		e.to = 1;
-		e.length = 4;
-		e.polyline = {{0, 0}, {2, 0}, {4, 0}};
-		e.relPose.mean = mrpt::poses::CPose2D(4, 0, 0);
-		g.edges.push_back(e);
-		return g;
-	};
+	const auto scene = [] { return teeWithEdgeEast(4); };
 	const auto views = [](int j2)
 	{
 		std::vector<TJunctionSighting> s;
@@ -503,29 +509,7 @@ TEST(seenJunctions, aJunctionWhereTheRobotDroppedACandidateIsAddedFromFarther)
 	// candidate without enough branch votes; its views lie 1.8 m from the
 	// nearest node, beyond maxDistance, and are fewer than half of that
 	// node's own.
-	const auto scene = []
-	{
-		TGvgGraph g;
-		g.nodes.resize(2);
-		g.nodes[0].id = 0;
-		g.nodes[0].pose = TPose2D(0, 0, 0);
-		g.nodes[0].exits = {
-		    {0, true, 0}, {M_PI / 2, true, -1}, {M_PI, true, -1}};
-		g.nodes[1].id = 1;
-		g.nodes[1].pose = TPose2D(5, 0, 0);
-		g.nodes[1].exits = {{M_PI, true, 0}};
-		for (auto& n : g.nodes)
-			n.type = gvgmap::laser::TMeetPointType::TJunctionLeft;
-		TGvgEdge e;
-		e.id = 0;
-		e.from = 0;
-		e.to = 1;
-		e.length = 5;
-		e.polyline = {{0, 0}, {2.5, 0}, {5, 0}};
-		e.relPose.mean = mrpt::poses::CPose2D(5, 0, 0);
-		g.edges.push_back(e);
-		return g;
-	};
+	const auto scene = [] { return teeWithEdgeEast(5); };
 	std::vector<TJunctionSighting> s;
 	for (int i = 0; i < 100; i++)
 		s.push_back(sighting(0.01 * (i % 5), 0, {0, 90, 180}));
