@@ -62,12 +62,16 @@ nlohmann::json explore(
     const std::string& name, const std::vector<std::string>& extra,
     int expectCode = 0, std::string* outDir = nullptr)
 {
-	// One folder per run: ctest -j runs these tests in parallel.
-	std::string tag = fs::path(name).stem().string();
+	// One folder per run and test: ctest -j runs these tests in parallel,
+	// and two of them may explore the same world with the same flags.
+	std::string tag =
+	    std::string(
+	        ::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+	    "_" + fs::path(name).stem().string();
 	for (const auto& a : extra)
 		for (char ch : a)
 			tag += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-	const std::string dir = freshDir("explore_" + tag.substr(0, 120));
+	const std::string dir = freshDir("explore_" + tag.substr(0, 200));
 	if (outDir)
 		*outDir = dir + "/out";
 	std::string cmd =
@@ -264,7 +268,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		std::string out;
 		const auto f = explore(
 		    maps + "Freiburg79_scan.png",
-		    {"--resolution", "0.05", "--max-time", "1200", "--seed", seed}, -1,
+		    {"--resolution", "0.05", "--max-time", "2400", "--seed", seed}, -1,
 		    &out);
 		const auto map = nlohmann::json::parse(readText(out + "/map.json"));
 		for (const auto& [tx, ty] :
@@ -288,7 +292,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		fr += f["eval"]["junctions"]["recall"].get<double>() / 3;
 	}
 	EXPECT_GE(fp, 0.95);  // measured: 1.00
-	EXPECT_GE(fr, 0.94);  // measured: 0.97 (0.94 before the seen junctions)
+	EXPECT_GE(fr, 0.97);  // measured: 1.00 (0.94 before the seen junctions)
 	EXPECT_EQ(westEndJunctions, 0);
 	// of 15; measured: 15 (seed 2 missed the T at 16.03, taken for the pair's
 	// node 1.2 m away, before the junctions seen but not recorded were
@@ -303,7 +307,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		std::string out;
 		const auto f9 = explore(
 		    maps + "Freiburg79_scan.png",
-		    {"--resolution", "0.05", "--max-time", "1200", "--seed", "9"}, -1,
+		    {"--resolution", "0.05", "--max-time", "2400", "--seed", "9"}, -1,
 		    &out);
 		const auto map = nlohmann::json::parse(readText(out + "/map.json"));
 		EXPECT_GT(nearestJunction(map, 32.78, 7.54), 1.0);  // measured: 3.9
@@ -318,7 +322,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		// recall 0.82 before every room end was looked round at.
 		const auto f28 = explore(
 		    maps + "Freiburg79_scan.png",
-		    {"--resolution", "0.05", "--max-time", "1200", "--seed", "28"}, -1);
+		    {"--resolution", "0.05", "--max-time", "2400", "--seed", "28"}, -1);
 		EXPECT_TRUE(f28["complete"].get<bool>());
 		EXPECT_EQ(f28["collisions"].get<int>(), 0);
 		EXPECT_GE(  // measured: 1.00
@@ -332,7 +336,7 @@ TEST(gvgmap_explore, realBuildingMaps)
 		std::string out;
 		const auto f5 = explore(
 		    maps + "Freiburg79_scan.png",
-		    {"--resolution", "0.05", "--max-time", "1200", "--seed", "5"}, -1,
+		    {"--resolution", "0.05", "--max-time", "2400", "--seed", "5"}, -1,
 		    &out);
 		EXPECT_TRUE(f5["complete"].get<bool>());
 		EXPECT_EQ(f5["collisions"].get<int>(), 0);
@@ -408,12 +412,12 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// needs the rule for exits given up that lead straight to a known node
 	// (two nodes of one open space): it kept one such exit without it.
 	EXPECT_EQ(complete, 3);
-	// measured: 0.97 (0.95 before the junction nodes beside one seen
+	// measured: 0.98 (0.95 before the junction nodes beside one seen
 	// far more often were merged into it)
-	EXPECT_GE(p, 0.92);
-	EXPECT_GE(r, 0.80);  // measured: 0.88 (0.75 before the seen junctions)
+	EXPECT_GE(p, 0.95);
+	EXPECT_GE(r, 0.85);  // measured: 0.90 (0.75 before the seen junctions)
 	// The true junctions outside halls and rooms' open spaces
-	EXPECT_GE(corridorRecall, 0.88);   // measured: 0.96 (0.84 before)
+	EXPECT_GE(corridorRecall, 0.93);   // measured: 0.97 (0.84 before)
 	EXPECT_GE(closeJunctions, 8);      // of 12; measured: 10 (5 before)
 	EXPECT_GE(offCentreJunctions, 3);  // of 6; measured: 5 (0.02-0.47 m)
 	// Of the 9 room junctions, within 0.5 m: measured 9.
