@@ -330,6 +330,29 @@ bool restoreBend(
 	return true;
 }
 
+// Whether group `G`, near node `n`, is another junction than n: as many
+// ways as n's exits but other ones, and seen at least as often as n's own
+// junction (the largest group within minDistance of n with n's ways).
+bool isAnotherJunction(
+    const TSightingGroup& G, const std::vector<TSightingGroup>& groups,
+    const std::vector<TJunctionSighting>& s, const TMeetPoint& n,
+    const TSeenJunctionParams& p)
+{
+	const auto exits = exitBearings(n);
+	const auto waysOf = [&](const TSightingGroup& H)
+	{ return voteBranches(s, H.views, p.views, p.branchShare, p.branchAngle); };
+	const auto ways = waysOf(G);
+	if (!ways || ways->size() != exits.size() ||
+	    sameWays(*ways, exits, p.linkAngle))
+		return false;
+	for (const auto& H : groups)  // largest first
+		if (&H != &G && std::hypot(H.mean.x - n.pose.x, H.mean.y - n.pose.y) <
+		                    p.minDistance)
+			if (const auto w = waysOf(H); w && sameWays(*w, exits, p.linkAngle))
+				return G.views.size() >= H.views.size();
+	return true;
+}
+
 // The junction seen in `views` at `at` beside node `near` (see
 // addSeenJunctions()); its id, or nullopt when its branches do not fit.
 std::optional<uint32_t> addJunction(
@@ -445,8 +468,8 @@ TSeenJunctionChanges addSeenJunctions(
 	// groups go largest first) is judged from that one (Intel's hall fork
 	// (14.1, 10.2), beyond the open-space vertex (13.8, 9.7) from the T
 	// junction (12.7, 10.0)).
-	for (size_t before = 0, pass = 0;
-	     pass == 0 || changes.added.size() > before; pass++)
+	for (size_t before = std::numeric_limits<size_t>::max();
+	     before != changes.added.size();)
 	{
 		before = changes.added.size();
 		for (const auto& G : groups)
@@ -479,33 +502,10 @@ TSeenJunctionChanges addSeenJunctions(
 			const auto* own = ownGroup(g.nodes[near]);
 			if (nearD < p.minDistance)
 			{
-				// Nearer only as another junction: as many ways as the node's
-				// exits but other ones, and seen at least as often as the
-				// node's own junction (the largest group near it with its
-				// ways). Intel's hall fork (14.1, 10.2), 0.5 m from the
-				// open-space vertex beside it.
-				const auto exits = exitBearings(g.nodes[near]);
-				const auto ways = voteBranches(
-				    sightings, G.views, p.views, p.branchShare, p.branchAngle);
-				if (nearD < p.minDistanceOtherWays || !ways ||
-				    ways->size() != exits.size() ||
-				    sameWays(*ways, exits, p.linkAngle))
-					continue;
-				size_t ownViews = 0;
-				for (const auto& H : groups)
-					if (&H != &G &&
-					    std::hypot(
-					        H.mean.x - g.nodes[near].pose.x,
-					        H.mean.y - g.nodes[near].pose.y) < p.minDistance)
-						if (const auto w = voteBranches(
-						        sightings, H.views, p.views, p.branchShare,
-						        p.branchAngle);
-						    w && sameWays(*w, exits, p.linkAngle))
-						{
-							ownViews = H.views.size();
-							break;  // largest first
-						}
-				if (G.views.size() < ownViews)
+				// Nearer only as another junction (Intel's hall fork (14.1,
+				// 10.2), 0.5 m from the open-space vertex beside it).
+				if (nearD < p.minDistanceOtherWays ||
+				    !isAnotherJunction(G, groups, sightings, g.nodes[near], p))
 					continue;
 			}
 			else if (
