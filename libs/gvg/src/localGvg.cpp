@@ -158,6 +158,9 @@ struct TVisibility
 		tol = kError / std::abs(s.beamStep);
 		last = static_cast<long>(s.freeRange.size()) - 1;
 		maxF = static_cast<double>(s.freeRange.size()) - 0.5;
+		// As freeRangeAt(): apertures over 180 deg wrap a turn on.
+		if ((double(s.freeRange.size()) - 1.5) * std::abs(s.beamStep) > M_PI)
+			turn = 2 * M_PI / std::abs(s.beamStep);
 	}
 	bool operator()(const TPoint2D& p) const
 	{
@@ -177,7 +180,7 @@ private:
 	const laser::TFilteredScan& scan;
 	double margin, maxRange;
 	bool fast = false;
-	double invStep = 0, tol = 0, maxF = 0;  // tol: kError in beams
+	double invStep = 0, tol = 0, maxF = 0, turn = 0;  // tol: kError in beams
 	long last = 0;
 
 	/** scan.freeRangeAt(std::atan2(dy, dx)), exactly, mostly without atan2
@@ -198,7 +201,9 @@ private:
 			{
 				// freeRangeAt(): beams floor(f) and the next, clamped; 0
 				// outside [-0.5, n - 0.5].
-				const double f = d * invStep;
+				double f = d * invStep;
+				if (f + tol < -0.5)
+					f += turn;
 				if (f + tol < -0.5 || f - tol > maxF)
 					return 0;
 				if (f - tol >= -0.5 && f + tol <= maxF)

@@ -233,3 +233,34 @@ TEST(localGvg, offsetDoorsSplitIntoTwoTJunctions)
 	EXPECT_LT(nearestExit(e, 0), 0.4);
 	EXPECT_LT(nearestExit(e, M_PI), 0.4);
 }
+
+// A Hokuyo-like 270 deg scanner (1081 beams, either beam order) beside a
+// branch going left: the junction lies at bearing ~80 deg, more than half a
+// turn from the first beam (-135 deg). Such points were taken for out of
+// sight (TFilteredScan::freeRangeAt wrapped bearings to +-180 deg from
+// beam 0), so the junction was not seen at all.
+TEST(localGvg, wideScannerSeesJunctionsBeyondHalfATurnFromItsFirstBeam)
+{
+	const std::vector<TWall> walls = {
+	    {{-6, 1}, {-0.8, 1}},
+	    {{1.2, 1}, {6, 1}},
+	    {{-6, -1}, {6, -1}},
+	    {{-0.8, 1}, {-0.8, 8}},
+	    {{1.2, 1}, {1.2, 8}}};
+	for (const bool rightToLeft : {true, false})
+	{
+		const auto scan =
+		    test::castScan(walls, 1081, 1.5 * M_PI, rightToLeft, {}, 0);
+		const auto f = laser::filterScan(scan, {});
+		EXPECT_NEAR(f.freeRangeAt(M_PI / 2 + 0.1), 8.0, 0.05);  // x = -0.8
+		EXPECT_NEAR(f.freeRangeAt(-3 * M_PI / 4 + 0.05), std::sqrt(2.0), 0.1);
+		EXPECT_EQ(f.freeRangeAt(M_PI), 0.0);  // behind: out of the field
+		const auto g = gvg::computeLocalGvg(
+		    f, laser::segmentScan(f, {}), gvg::TLocalGvgOptions());
+		ASSERT_EQ(g.meetPoints.size(), 1u) << "rightToLeft " << rightToLeft;
+		const auto& mp = g.meetPoints[0];
+		EXPECT_NEAR(mp.position.x, 0.2, 0.1);
+		EXPECT_NEAR(mp.position.y, 0.25, 0.05);
+		EXPECT_LT(nearestExit(mp, M_PI / 2), 0.2);
+	}
+}

@@ -52,8 +52,12 @@ double TFilteredScan::freeRangeAt(double a) const
 {
 	if (freeRange.empty() || beamStep == 0)
 		return 0;
-	const double f = std::remainder(a - firstBeamBearing, 2 * M_PI) / beamStep;
+	double f = std::remainder(a - firstBeamBearing, 2 * M_PI) / beamStep;
 	const double n = static_cast<double>(freeRange.size());
+	// remainder() gives half a turn either side of beam 0: the beams of an
+	// aperture over 180 deg beyond that lie a turn on.
+	if (f < -0.5 && (n - 1.5) * std::abs(beamStep) > M_PI)
+		f += 2 * M_PI / std::abs(beamStep);
 	if (f < -0.5 || f > n - 0.5)
 		return 0;
 	const long i0 =
