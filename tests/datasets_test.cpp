@@ -93,6 +93,9 @@ TEST(datasets, makeSimDatasets)
 	// office: every door junction found, and false ones inside the rooms
 	// (measured: recall 1.0, precision 0.42).
 	EXPECT_DOUBLE_EQ(junctions("office")["recall"].get<double>(), 1.0);
+	// measured: 0.02 m (0.27 m while re-visits rotated the heading by the
+	// alignment of the exits, which bent the layout)
+	EXPECT_LT(junctions("office")["median_error_m"].get<double>(), 0.1);
 
 	// With dead ends as nodes ([gvg_builder] dead_end_distance, off by
 	// default): every meet-point of grid3x3, its 12 dead ends too (9 of 21

@@ -9,6 +9,7 @@
 #include <cctype>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <tuple>
 
 #include "gvgmap_test_helpers.h"
 
@@ -502,6 +503,44 @@ TEST(gvgmap_explore, buildingMapsMeetTheIssueTargetsOnSeedsOneToFive)
 			    r["eval"]["corridor_junctions"]["recall"].get<double>(), 0.95)
 			    << run;
 		}
+}
+
+// gvgmap-build on what the explorer recorded in a whole building (Intel,
+// default odometry noise): the robot's raw odometry, ICP every 0.3 m and
+// the walls' heading, no re-localisation. Measured 2026-12-24: junction
+// precision / recall 0.59 / 0.91 (seed 1) and 0.43 / 0.64 (seed 2); 0.17 /
+// 0.33 and 0.09 / 0.18 before ICP paired every point for 200 iterations
+// (its heading erred by +0.084 deg a match: 85 deg over a run) and before
+// re-visits stopped rotating the heading by the exits' alignment.
+TEST(gvgmap_explore, gvgmapBuildMapsAWholeBuildingExploration)
+{
+	const std::string maps = std::string(GVGMAP_SHARED_DIR) + "/datasets/maps/";
+	if (!fs::exists(maps + "lab_intel.png"))
+		GTEST_SKIP() << maps
+		             << " absent (../shared/datasets not beside the "
+		                "repository)";
+	const std::vector<std::tuple<std::string, double, double>> floors = {
+	    {"1", 0.5, 0.85}, {"2", 0.35, 0.55}};
+	for (const auto& [seed, minPrecision, minRecall] : floors)
+	{
+		std::string out;
+		explore(
+		    maps + "lab_intel.png",
+		    {"--resolution", "0.05", "--max-time", "2400", "--seed", seed}, -1,
+		    &out);
+		const auto b = buildMap(out + "/explore.rawlog", out + "/built");
+		ASSERT_EQ(b.exitCode, 0) << b.err;
+		const auto e = runShell(
+		    shellQuote(std::string(GVGMAP_BINARY_DIR) + "/bin/gvgmap-eval") +
+		        " --map " + shellQuote(out + "/built/map.gvgmap") + " --gt " +
+		        shellQuote(out + "/ground_truth.json"),
+		    out);
+		ASSERT_EQ(e.exitCode, 0) << e.err;
+		const auto j = nlohmann::json::parse(e.out)["junctions"];
+		EXPECT_GE(j["precision"].get<double>(), minPrecision)
+		    << "seed " << seed;
+		EXPECT_GE(j["recall"].get<double>(), minRecall) << "seed " << seed;
+	}
 }
 
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)

@@ -29,6 +29,7 @@ void TGvgBuilderOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(revisit_gate_max, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(exit_match_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_rotation_drift_deg, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(revisit_exit_rotation, bool, c, s);
 	MRPT_LOAD_CONFIG_VAR(straight_tolerance_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(open_space_clearance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_odometry_jump, double, c, s);
@@ -84,6 +85,10 @@ void TGvgBuilderOptions::saveToConfigFile(
 	    exit_match_deg, "[deg] exit bearing agreement");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    max_rotation_drift_deg, "[deg] rotation drift searched on re-visits");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    revisit_exit_rotation,
+	    "a re-visit also corrects the heading by the exits' alignment (false: "
+	    "the walls correct it)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    straight_tolerance_deg, "[deg] 'straight on' tolerance for types");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
@@ -511,6 +516,8 @@ void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 		n.observations += t.count;
 		// Rotation drift: the known exits are rotated by bestRot w.r.t. the
 		// seen ones, so the node's old frame appears rotated by -bestRot.
+		if (!m_opts.revisit_exit_rotation)
+			bestRot = 0;
 		frame = CPose2D(pos.x, pos.y, n.pose.phi - bestRot);
 		revisit = bestNode != m_lastNode;
 		if (revisit)

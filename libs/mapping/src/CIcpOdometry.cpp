@@ -19,6 +19,7 @@ void CIcpOdometry::TOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(max_correction, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_correction_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(max_iterations, uint64_t, c, s);
+	MRPT_LOAD_CONFIG_VAR(points_decimation, uint64_t, c, s);
 	MRPT_LOAD_CONFIG_VAR(threshold_dist, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(threshold_ang_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(min_translation, double, c, s);
@@ -26,6 +27,7 @@ void CIcpOdometry::TOptions::loadFromConfigFile(
 	ASSERT_GE_(min_goodness, 0.0);
 	ASSERT_LE_(min_goodness, 1.0);
 	ASSERT_GT_(threshold_dist, 0.0);
+	ASSERT_GE_(points_decimation, 1U);
 }
 
 void CIcpOdometry::TOptions::saveToConfigFile(
@@ -42,6 +44,8 @@ void CIcpOdometry::TOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    max_correction_deg, "[deg] reject larger heading corrections");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(max_iterations, "ICP iterations");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    points_decimation, "pair every n-th point of the scan");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(threshold_dist, "[m] ICP pairing distance");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    threshold_ang_deg, "[deg] ICP angular pairing threshold");
@@ -73,6 +77,7 @@ mrpt::poses::CPose2D CIcpOdometry::correct(
 		icp.options.maxIterations = m_opts.max_iterations;
 		icp.options.thresholdDist = m_opts.threshold_dist;
 		icp.options.thresholdAng = m_opts.threshold_ang_deg * M_PI / 180;
+		icp.options.corresponding_points_decimation = m_opts.points_decimation;
 		mrpt::slam::CICP::TReturnInfo info;
 		const auto pdf = icp.Align(&*m_prev, &cur, m_sincePrev, info);
 		const mrpt::poses::CPose2D est = pdf->getMeanVal();

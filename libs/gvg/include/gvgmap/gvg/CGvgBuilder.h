@@ -83,6 +83,14 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	/** [deg] largest rotation drift searched when aligning exits; the
 	 * search is also bounded by 3 sigma of the odometry yaw model (45) */
 	double max_rotation_drift_deg = 45;
+	/** Whether a re-visit also corrects the heading by the rotation that
+	 * aligns the seen exits with the known ones (false). Exit bearings are
+	 * good to a few degrees only, and every edge after the re-visit is
+	 * expressed in the rotated frame: on gvgmap-explore's recordings of
+	 * whole buildings the layout bent by them (README, Results). The
+	 * walls correct the heading better ([heading_correction]); turn it on
+	 * for odometry that drifts with no walls to hold it. */
+	bool revisit_exit_rotation = false;
 	/** [deg] an exit ahead of the arrival direction within this is
 	 * "straight on" for the meet-point type (40) */
 	double straight_tolerance_deg = 40;

@@ -30,9 +30,16 @@ public:
 		double min_goodness = 0.6;       //!< [0,1] accept matches above (0.6)
 		double max_correction = 0.5;     //!< [m] larger corrections rejected
 		double max_correction_deg = 10;  //!< [deg] idem for the heading
-		uint32_t max_iterations = 40;    //!< ICP iterations (40)
-		double threshold_dist = 0.4;     //!< [m] ICP pairing distance (0.4)
-		double threshold_ang_deg = 2;    //!< [deg] ICP angular pairing (2)
+		/** ICP iterations (200). With MRPT's 40 and every 5th point
+		 * paired, the heading of a match erred by +0.084 deg on average
+		 * (sd 0.43) on a simulated exploration of Freiburg 079 (1019
+		 * matches): 85 deg over the run; with 200 and every point, +0.039
+		 * (sd 0.23). */
+		uint32_t max_iterations = 200;
+		/** Pair every n-th point of the scan (1; MRPT's default is 5) */
+		uint32_t points_decimation = 1;
+		double threshold_dist = 0.4;   //!< [m] ICP pairing distance (0.4)
+		double threshold_ang_deg = 2;  //!< [deg] ICP angular pairing (2)
 		/** [m] the scan matched against is kept until the odometry has
 		 * moved this far from it (0: the previous scan): each match errs
 		 * by a fraction of a degree, and a fast laser turning in place
