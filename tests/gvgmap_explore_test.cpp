@@ -508,10 +508,11 @@ TEST(gvgmap_explore, buildingMapsMeetTheIssueTargetsOnSeedsOneToFive)
 // gvgmap-build on what the explorer recorded in a whole building (Intel,
 // default odometry noise): the robot's raw odometry, ICP every 0.3 m and
 // the walls' heading, no re-localisation. Measured 2026-12-24: junction
-// precision / recall 0.59 / 0.91 (seed 1) and 0.43 / 0.64 (seed 2); 0.17 /
-// 0.33 and 0.09 / 0.18 before ICP paired every point for 200 iterations
-// (its heading erred by +0.084 deg a match: 85 deg over a run) and before
-// re-visits stopped rotating the heading by the exits' alignment.
+// precision / recall 0.60 / 0.91 (seed 1) and 0.58 / 0.88 (seed 2); 0.17 /
+// 0.33 and 0.09 / 0.18 before ICP paired every point, for 200 iterations
+// and within a fixed distance (its heading erred by +0.084 deg a match on
+// Freiburg 079: 85 deg over a run; now +0.024) and before re-visits
+// stopped rotating the heading by the exits' alignment.
 TEST(gvgmap_explore, gvgmapBuildMapsAWholeBuildingExploration)
 {
 	const std::string maps = std::string(GVGMAP_SHARED_DIR) + "/datasets/maps/";
@@ -520,7 +521,7 @@ TEST(gvgmap_explore, gvgmapBuildMapsAWholeBuildingExploration)
 		             << " absent (../shared/datasets not beside the "
 		                "repository)";
 	const std::vector<std::tuple<std::string, double, double>> floors = {
-	    {"1", 0.5, 0.85}, {"2", 0.35, 0.55}};
+	    {"1", 0.5, 0.85}, {"2", 0.5, 0.8}};
 	for (const auto& [seed, minPrecision, minRecall] : floors)
 	{
 		std::string out;

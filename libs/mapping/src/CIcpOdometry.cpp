@@ -48,7 +48,8 @@ void CIcpOdometry::TOptions::saveToConfigFile(
 	    points_decimation, "pair every n-th point of the scan");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(threshold_dist, "[m] ICP pairing distance");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
-	    threshold_ang_deg, "[deg] ICP angular pairing threshold");
+	    threshold_ang_deg,
+	    "[deg] the pairing distance grows by this angle times the range");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    min_translation,
 	    "[m] the reference scan is renewed after this much motion (0: every "
