@@ -55,7 +55,8 @@ double TFilteredScan::freeRangeAt(double a) const
 	double f = std::remainder(a - firstBeamBearing, 2 * M_PI) / beamStep;
 	const double n = static_cast<double>(freeRange.size());
 	// remainder() gives half a turn either side of beam 0: the beams of an
-	// aperture over 180 deg beyond that lie a turn on.
+	// aperture over 180 deg (by more than half a beam, so that 180 deg
+	// scans keep their bounds) beyond that lie a turn on.
 	if (f < -0.5 && (n - 1.5) * std::abs(beamStep) > M_PI)
 		f += 2 * M_PI / std::abs(beamStep);
 	if (f < -0.5 || f > n - 0.5)
