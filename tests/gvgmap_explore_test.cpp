@@ -28,6 +28,21 @@ std::string world(const std::string& name)
 	return std::string(GVGMAP_SOURCE_DIR) + "/share/gvgmap/worlds/" + name +
 	       ".yaml";
 }
+/** The real building maps of ../shared (with a trailing '/'), or "" when
+ * they are absent: the test is then skipped with kNoBuildingMaps. */
+std::string buildingMaps()
+{
+	const std::string maps = std::string(GVGMAP_SHARED_DIR) + "/datasets/maps/";
+	for (const char* f :
+	     {"Freiburg79_scan.png", "lab_intel.png", "lab_intel_furnitures.png"})
+		if (!fs::exists(maps + f))
+			return "";
+	return maps;
+}
+const char* const kNoBuildingMaps = GVGMAP_SHARED_DIR
+    "/datasets/maps/ absent (../shared/datasets not beside "
+    "the repository)";
+
 // [m] from (x, y) to the nearest node of degree >= 3 of a map.json
 double nearestJunction(const nlohmann::json& map, double x, double y)
 {
@@ -245,11 +260,9 @@ TEST(gvgmap_explore, realBuildingMaps)
 	// Floors just below what it does today, so that regressions show
 	// (README, Results); the issue's targets per seed are in
 	// buildingMapsMeetTheIssueTargetsOnSeedsOneToFive.
-	const std::string maps = std::string(GVGMAP_SHARED_DIR) + "/datasets/maps/";
-	if (!fs::exists(maps + "Freiburg79_scan.png"))
-		GTEST_SKIP() << maps
-		             << " absent (../shared/datasets not beside the "
-		                "repository)";
+	const std::string maps = buildingMaps();
+	if (maps.empty())
+		GTEST_SKIP() << kNoBuildingMaps;
 	// Freiburg 079: the mean of three seeds. Each must pass the 0.85 m west
 	// door (seed 2 did not before the robot, blocked by its post, first
 	// steered back onto the GVG).
@@ -479,11 +492,9 @@ TEST(gvgmap_explore, buildingMapsMeetTheIssueTargetsOnSeedsOneToFive)
 	// true junctions, the open-space vertices in Intel's halls and rooms
 	// included, is 0.88-0.94 there: README, Exploration). Seeds 11 and 21 of
 	// Intel do not (README, open points).
-	const std::string maps = std::string(GVGMAP_SHARED_DIR) + "/datasets/maps/";
-	if (!fs::exists(maps + "lab_intel.png"))
-		GTEST_SKIP() << maps
-		             << " absent (../shared/datasets not beside the "
-		                "repository)";
+	const std::string maps = buildingMaps();
+	if (maps.empty())
+		GTEST_SKIP() << kNoBuildingMaps;
 	for (const std::string map : {"Freiburg79_scan.png", "lab_intel.png"})
 		for (const std::string seed : {"1", "2", "3", "4", "5"})
 		{
@@ -515,11 +526,9 @@ TEST(gvgmap_explore, buildingMapsMeetTheIssueTargetsOnSeedsOneToFive)
 // stopped rotating the heading by the exits' alignment.
 TEST(gvgmap_explore, gvgmapBuildMapsAWholeBuildingExploration)
 {
-	const std::string maps = std::string(GVGMAP_SHARED_DIR) + "/datasets/maps/";
-	if (!fs::exists(maps + "lab_intel.png"))
-		GTEST_SKIP() << maps
-		             << " absent (../shared/datasets not beside the "
-		                "repository)";
+	const std::string maps = buildingMaps();
+	if (maps.empty())
+		GTEST_SKIP() << kNoBuildingMaps;
 	const std::vector<std::tuple<std::string, double, double>> floors = {
 	    {"1", 0.5, 0.85}, {"2", 0.5, 0.8}};
 	for (const auto& [seed, minPrecision, minRecall] : floors)

@@ -158,9 +158,7 @@ struct TVisibility
 		tol = kError / std::abs(s.beamStep);
 		last = static_cast<long>(s.freeRange.size()) - 1;
 		maxF = static_cast<double>(s.freeRange.size()) - 0.5;
-		// As freeRangeAt(): apertures over 180 deg wrap a turn on.
-		if ((double(s.freeRange.size()) - 1.5) * std::abs(s.beamStep) > M_PI)
-			turn = 2 * M_PI / std::abs(s.beamStep);
+		turn = s.beamsPerTurnIfWide();  // as freeRangeAt()
 	}
 	bool operator()(const TPoint2D& p) const
 	{

@@ -54,17 +54,24 @@ double TFilteredScan::freeRangeAt(double a) const
 		return 0;
 	double f = std::remainder(a - firstBeamBearing, 2 * M_PI) / beamStep;
 	const double n = static_cast<double>(freeRange.size());
-	// remainder() gives half a turn either side of beam 0: the beams of an
-	// aperture over 180 deg (by more than half a beam, so that 180 deg
-	// scans keep their bounds) beyond that lie a turn on.
-	if (f < -0.5 && (n - 1.5) * std::abs(beamStep) > M_PI)
-		f += 2 * M_PI / std::abs(beamStep);
+	// remainder() gives half a turn either side of beam 0.
+	if (f < -0.5)
+		f += beamsPerTurnIfWide();
 	if (f < -0.5 || f > n - 0.5)
 		return 0;
 	const long i0 =
 	    std::clamp(static_cast<long>(std::floor(f)), 0L, long(n) - 1);
 	const long i1 = std::clamp(i0 + 1, 0L, long(n) - 1);
 	return std::min(freeRange[i0], freeRange[i1]);
+}
+
+double TFilteredScan::beamsPerTurnIfWide() const
+{
+	if (beamStep == 0)
+		return 0;
+	const double n = static_cast<double>(freeRange.size());
+	return (n - 1.5) * std::abs(beamStep) > M_PI ? 2 * M_PI / std::abs(beamStep)
+	                                             : 0;
 }
 
 mrpt::math::TPoint2D TLineSegment::direction() const

@@ -43,6 +43,10 @@ struct TFilteredScan
 	/** Free distance seen from the sensor towards robot-frame bearing `a`
 	 * (the smaller of the two nearest beams; 0 outside the field of view). */
 	double freeRangeAt(double a) const;
+	/** Beams in a full turn when the scan spans more than 180 deg (by more
+	 * than half a beam, so that 180 deg scans keep their bounds), else 0:
+	 * bearings more than half a turn from beam 0 then lie a turn on. */
+	double beamsPerTurnIfWide() const;
 };
 
 /** Reliability of a segment end point (section 2 "events"). */
