@@ -9,14 +9,14 @@ using mrpt::math::TPose2D;
 
 namespace
 {
-// Drives the ladder world and feeds the builder; odometry = truth rotated
-// by `yawDriftPerM` per metre travelled (a biased gyro).
-gvg::CGvgBuilder driveLadder(
-    const std::vector<TPoint2D>& wps, double yawDriftPerM = 0,
-    double jumpAtX = 1e9, const gvg::TGvgBuilderOptions& opts = {})
+// Drives a world and feeds the builder; odometry = truth rotated by
+// `yawDriftPerM` per metre travelled (a biased gyro).
+gvg::CGvgBuilder driveWorld(
+    const std::vector<test::TWall>& world, const std::vector<TPoint2D>& wps,
+    double yawDriftPerM = 0, double jumpAtX = 1e9,
+    const gvg::TGvgBuilderOptions& opts = {})
 {
 	bool jumped = false;
-	const auto world = test::ladderWorld();
 	gvg::CGvgBuilder b(opts);
 	double travelled = 0;
 	mrpt::poses::CPose2D odo;
@@ -52,6 +52,13 @@ gvg::CGvgBuilder driveLadder(
 		b.processScan(in);
 	}
 	return b;
+}
+
+gvg::CGvgBuilder driveLadder(
+    const std::vector<TPoint2D>& wps, double yawDriftPerM = 0,
+    double jumpAtX = 1e9, const gvg::TGvgBuilderOptions& opts = {})
+{
+	return driveWorld(test::ladderWorld(), wps, yawDriftPerM, jumpAtX, opts);
 }
 
 const gvg::TMeetPoint* nodeNear(
@@ -97,6 +104,37 @@ TEST(CGvgBuilder, revisitRecognisedDespiteYawDrift)
 	    0.5 * M_PI / 180 / 10);
 	EXPECT_EQ(b.graph().nodes.size(), 2u);
 	EXPECT_GE(b.revisits(), 1u);
+}
+
+TEST(CGvgBuilder, lookAlikeNeighboursAfterALongDriveAreTwoNodes)
+{
+	// A corridor 2 m wide along x with two dead-end branches north, 1.2 m
+	// wide, at x = 20 and x = 22.5: two T junctions 2.5 m apart with the
+	// same exits. The robot first drives 100 m to and fro west of them.
+	std::vector<test::TWall> w = {
+	    {{-1, -1}, {41, -1}},   {{41, -1}, {41, 1}},    {{-1, -1}, {-1, 1}},
+	    {{-1, 1}, {19.4, 1}},   {{20.6, 1}, {21.9, 1}}, {{23.1, 1}, {41, 1}},
+	    {{19.4, 1}, {19.4, 5}}, {{20.6, 1}, {20.6, 5}}, {{19.4, 5}, {20.6, 5}},
+	    {{21.9, 1}, {21.9, 5}}, {{23.1, 1}, {23.1, 5}}, {{21.9, 5}, {23.1, 5}}};
+	std::vector<TPoint2D> wps;
+	for (int k = 0; k < 5; k++)
+	{
+		wps.emplace_back(2, 0);
+		wps.emplace_back(12, 0);
+	}
+	wps.emplace_back(30, 0);
+	const auto b = driveWorld(w, wps);
+	const auto& g = b.graph();
+	EXPECT_EQ(g.nodes.size(), 2u);
+	EXPECT_TRUE(nodeNear(g, 20, 0, 0.3));
+	EXPECT_TRUE(nodeNear(g, 22.5, 0, 0.3));
+	// With a gate grown by 2 % of the travel (3 m here) the second is taken
+	// for the first: one node.
+	gvg::TGvgBuilderOptions wide;
+	wide.revisit_gate = 1.0;
+	wide.revisit_gate_per_m = 0.02;
+	wide.revisit_gate_max = 4.0;
+	EXPECT_EQ(driveWorld(w, wps, 0, 1e9, wide).graph().nodes.size(), 1u);
 }
 
 TEST(CGvgBuilder, odometryJumpBreaksThePath)

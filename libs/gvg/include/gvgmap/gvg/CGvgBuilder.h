@@ -68,16 +68,21 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	/** [m] unconfirmed tracks are dropped once the robot is this far past
 	 * them (4.0) */
 	double reject_distance = 4.0;
-	/** [m] base re-visit gate (1.0) */
-	double revisit_gate = 1.0;
+	/** [m] base re-visit gate: true re-visits of SENA and CARMEN Intel lie
+	 * up to 0.9 and 1.2 m from the node, a wide junction is seen from
+	 * different sides (1.25) */
+	double revisit_gate = 1.25;
 	/** [m] a known meet-point nearer than this (odometry frame) is the same
 	 * place, whatever the degree and exits seen now (1.0) */
 	double same_place_distance = 1.0;
 	/** [m/m] gate growth per metre travelled since the last recognised
-	 * node: odometry drift (0.02) */
-	double revisit_gate_per_m = 0.02;
-	/** [m] cap of the gate (4.0) */
-	double revisit_gate_max = 4.0;
+	 * node: drift of the scan-matched, wall-corrected odometry (0.0025; the
+	 * simulator's whole-building recordings drift 0.4 m in 240 m); a
+	 * wider gate lets neighbouring look-alike junctions of a corridor be
+	 * taken for each other */
+	double revisit_gate_per_m = 0.0025;
+	/** [m] cap of the gate (1.75) */
+	double revisit_gate_max = 1.75;
 	/** [deg] exit bearings agreeing within this match (30) */
 	double exit_match_deg = 30;
 	/** [deg] largest rotation drift searched when aligning exits; the
