@@ -86,10 +86,24 @@ TEST(datasets, makeSimDatasets)
 		// measured: 0.015, 0.024, 0.013 m
 		EXPECT_LT(j["median_error_m"].get<double>(), 0.1) << w;
 	}
-	// grid3x3's nine look-alike crossings: each one node, re-visited.
+	// grid3x3's nine look-alike crossings: each one node, re-visited; and
+	// its 12 dead ends.
 	const auto grid = readJson(out + "/grid3x3/map/report.json");
-	EXPECT_EQ(grid["nodes"].get<int>(), 9);
+	EXPECT_EQ(grid["nodes"].get<int>(), 21);
+	EXPECT_EQ(grid["dead_ends"].get<int>(), 12);
 	EXPECT_GE(grid["revisits"].get<int>(), 9);  // measured: 12
+	// Every meet-point, dead ends included: loop and grid3x3 exactly; the
+	// office's (measured 0.93 / 0.93: one room's end missed, one door
+	// niche taken for a dead end).
+	auto meetPoints = [&](const std::string& w)
+	{ return readJson(out + "/" + w + "/eval.json")["meet_points"]; };
+	for (const std::string w : {"loop", "grid3x3"})
+	{
+		EXPECT_DOUBLE_EQ(meetPoints(w)["precision"].get<double>(), 1.0) << w;
+		EXPECT_DOUBLE_EQ(meetPoints(w)["recall"].get<double>(), 1.0) << w;
+	}
+	EXPECT_GE(meetPoints("office")["precision"].get<double>(), 0.9);
+	EXPECT_GE(meetPoints("office")["recall"].get<double>(), 0.9);
 	// office: every door junction found, and false ones inside the rooms
 	// (measured: recall 1.0, precision 0.42).
 	EXPECT_DOUBLE_EQ(junctions("office")["recall"].get<double>(), 1.0);
@@ -97,24 +111,23 @@ TEST(datasets, makeSimDatasets)
 	// alignment of the exits, which bent the layout)
 	EXPECT_LT(junctions("office")["median_error_m"].get<double>(), 0.1);
 
-	// With dead ends as nodes ([gvg_builder] dead_end_distance, off by
-	// default): every meet-point of grid3x3, its 12 dead ends too (9 of 21
-	// without).
-	const std::string ini = dir + "/dead_ends.ini";
-	writeText(ini, "[gvg_builder]\ndead_end_distance = 0.8\n");
+	// Without dead ends as nodes ([gvg_builder] dead_end_distance = 0):
+	// 9 of grid3x3's 21 meet-points, its junctions only.
+	const std::string ini = dir + "/no_dead_ends.ini";
+	writeText(ini, "[gvg_builder]\ndead_end_distance = 0\n");
 	const std::string bin = std::string(GVGMAP_BINARY_DIR) + "/bin/";
 	const auto b = runShell(
 	    shellQuote(bin + "gvgmap-build") + " --quiet --input " +
 	        shellQuote(out + "/grid3x3/explore.rawlog") + " --out " +
-	        shellQuote(dir + "/de") + " --config " + shellQuote(ini) + " && " +
+	        shellQuote(dir + "/nde") + " --config " + shellQuote(ini) + " && " +
 	        shellQuote(bin + "gvgmap-eval") + " --map " +
-	        shellQuote(dir + "/de/map.gvgmap") + " --gt " +
+	        shellQuote(dir + "/nde/map.gvgmap") + " --gt " +
 	        shellQuote(out + "/grid3x3/ground_truth.json") + " --json " +
-	        shellQuote(dir + "/de/eval.json"),
+	        shellQuote(dir + "/nde/eval.json"),
 	    dir);
 	ASSERT_EQ(b.exitCode, 0) << b.err;
-	const auto all = readJson(dir + "/de/eval.json")["meet_points"];
+	const auto all = readJson(dir + "/nde/eval.json")["meet_points"];
 	EXPECT_EQ(all["truth"].get<int>(), 21);
-	EXPECT_DOUBLE_EQ(all["recall"].get<double>(), 1.0);
+	EXPECT_EQ(all["map"].get<int>(), 9);
 	EXPECT_DOUBLE_EQ(all["precision"].get<double>(), 1.0);
 }

@@ -546,10 +546,16 @@ TEST(gvgmap_explore, gvgmapBuildMapsAWholeBuildingExploration)
 		        shellQuote(out + "/ground_truth.json"),
 		    out);
 		ASSERT_EQ(e.exitCode, 0) << e.err;
-		const auto j = nlohmann::json::parse(e.out)["junctions"];
+		const auto ev = nlohmann::json::parse(e.out);
+		const auto& j = ev["junctions"];
 		EXPECT_GE(j["precision"].get<double>(), minPrecision)
 		    << "seed " << seed;
 		EXPECT_GE(j["recall"].get<double>(), minRecall) << "seed " << seed;
+		// Every meet-point, the rooms' dead ends too (measured 0.65 / 0.69
+		// and 0.63 / 0.61; 0.63-0.66 / 0.53 without dead-end nodes).
+		const auto& all = ev["meet_points"];
+		EXPECT_GE(all["precision"].get<double>(), 0.6) << "seed " << seed;
+		EXPECT_GE(all["recall"].get<double>(), 0.58) << "seed " << seed;
 	}
 }
 

@@ -1,4 +1,5 @@
 #include <gvgmap/gvg/CGvgBuilder.h>
+#include <gvgmap/gvg/openSpaces.h>
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/core/exceptions.h>
 
@@ -21,6 +22,7 @@ void TGvgBuilderOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(confirm_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(near_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(dead_end_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(dead_end_revisit_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(reject_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(revisit_gate_per_m, double, c, s);
@@ -70,6 +72,10 @@ void TGvgBuilderOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    dead_end_distance,
 	    "[m] a dead end is a node once the robot came this close (0: none)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    dead_end_revisit_distance,
+	    "[m] a dead end nearer is re-visited even from another node than its "
+	    "own");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    reject_distance, "[m] unconfirmed tracks this far behind are rejected");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(revisit_gate, "[m] base re-visit gate");
@@ -287,9 +293,10 @@ void CGvgBuilder::observe(const TBuilderInput& in)
 		// goes away without them (a junction of a wide hall).
 		const bool placed = m_opts.near_distance <= 0 || t.nearCount >= 2 ||
 		                    dist > t.minRobotDist + kLeavingMargin;
-		// A dead end only once the robot drove to it.
+		// A dead end only once the robot drove to it, and walls close it.
 		const bool reached =
-		    !t.deadEnd || t.minRobotDist <= m_opts.dead_end_distance;
+		    !t.deadEnd || (t.minRobotDist <= m_opts.dead_end_distance &&
+		                   enclosed(t) && !insideJunction(t));
 		if (t.node < 0 && t.count >= m_opts.min_observations &&
 		    dist <= m_opts.confirm_distance && placed && reached)
 			confirm(t, in);
@@ -427,6 +434,40 @@ void CGvgBuilder::markExit(TMeetPoint& n, double bearing, int32_t edge)
 		n.exits[best].edge = edge;
 }
 
+bool CGvgBuilder::enclosed(const TTrack& t) const
+{
+	if (!m_seenSpace || t.exits.empty())
+		return true;
+	const auto most = std::max_element(
+	    t.exits.begin(), t.exits.end(),
+	    [](const auto& a, const auto& b) { return a.votes < b.votes; });
+	return m_seenSpace->enclosedDeadEnd(
+	    t.position(), t.clearanceSum / t.count, most->bearing);
+}
+
+bool CGvgBuilder::insideJunction(const TTrack& t) const
+{
+	const TPoint2D p = t.position();
+	for (const auto& n : m_graph.nodes)
+		if (n.degree >= 2 &&
+		    std::hypot(n.pose.x - p.x, n.pose.y - p.y) < n.clearance)
+			return true;
+	for (const auto& o : m_tracks)
+		if (!o.deadEnd && o.count >= m_opts.min_observations &&
+		    (o.position() - p).norm() < o.clearanceSum / o.count)
+			return true;
+	return false;
+}
+
+bool CGvgBuilder::adjacent(uint32_t a, int b) const
+{
+	for (const auto& e : m_graph.edges)
+		if ((e.from == a && static_cast<int>(e.to) == b) ||
+		    (e.to == a && static_cast<int>(e.from) == b))
+			return true;
+	return false;
+}
+
 void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 {
 	TMeetPoint seen;
@@ -476,6 +517,11 @@ void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 		// lies within a metre of the corridor's junction at its door).
 		if ((n.degree <= 1) != (seen.degree <= 1))
 			continue;
+		// A dead end is reached from its own node: another one as far
+		// is a look-alike (rooms' ends).
+		if (n.degree <= 1 && d >= m_opts.dead_end_revisit_distance &&
+		    !adjacent(n.id, m_lastNode))
+			continue;
 		const bool samePlace = d < m_opts.same_place_distance;
 		if (!samePlace && std::abs(int(n.degree) - int(seen.degree)) > 1)
 			continue;
@@ -507,7 +553,8 @@ void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 	uint32_t id;
 	CPose2D frame;  // the node's frame in the current odometry frame
 	bool revisit = false;
-	if (bestNode >= 0 && std::isfinite(bestScore))
+	const bool known = bestNode >= 0 && std::isfinite(bestScore);
+	if (known)
 	{
 		auto& n = m_graph.nodes[bestNode];
 		id = n.id;
@@ -543,6 +590,19 @@ void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 			n.truthPose = {tr.x(), tr.y(), 0};
 			n.hasTruth = true;
 		}
+	}
+	// A dead end is a leaf of the node the robot came from: the path goes
+	// on from that node, which the robot drives back to (a dead end's
+	// position swings with the view: edges through it would bend the
+	// layout).
+	if (seen.degree <= 1 && m_lastNode >= 0 &&
+	    static_cast<uint32_t>(m_lastNode) != id)
+	{
+		if (!known)
+			closeEdge(id, frame, false);
+		t.node = static_cast<int>(id);
+		m_lastConfirmed.push_back(id);
+		return;
 	}
 	if (m_lastNode >= 0 && static_cast<uint32_t>(m_lastNode) != id)
 		closeEdge(id, frame, revisit);

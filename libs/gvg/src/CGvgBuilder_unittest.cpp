@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <gvgmap/gvg/CGvgBuilder.h>
 #include <gvgmap/laser/scanFilter.h>
+#include <mrpt/math/wrap2pi.h>
 #include <syntheticScan.h>
 
 using namespace gvgmap;
@@ -135,6 +136,52 @@ TEST(CGvgBuilder, lookAlikeNeighboursAfterALongDriveAreTwoNodes)
 	wide.revisit_gate_per_m = 0.02;
 	wide.revisit_gate_max = 4.0;
 	EXPECT_EQ(driveWorld(w, wps, 0, 1e9, wide).graph().nodes.size(), 1u);
+}
+
+TEST(CGvgBuilder, aDeadEndIsALeafOfTheJunctionItWasReachedFrom)
+{
+	// A corridor 2 m wide along x, closed at both ends, with a branch
+	// north at x = 10, 1.6 m wide, closed at y = 5: its dead end lies at
+	// (10, 4.2). The robot drives to 0.7 m of it, back, and on east.
+	const std::vector<test::TWall> w = {
+	    {{-1, -1}, {31, -1}},   {{31, -1}, {31, 1}},  {{-1, -1}, {-1, 1}},
+	    {{-1, 1}, {9.2, 1}},    {{10.8, 1}, {31, 1}}, {{9.2, 1}, {9.2, 5}},
+	    {{10.8, 1}, {10.8, 5}}, {{9.2, 5}, {10.8, 5}}};
+	const auto b =
+	    driveWorld(w, {{2, 0}, {10, 0}, {10, 3.5}, {10, 0}, {25, 0}});
+	const auto& g = b.graph();
+	ASSERT_EQ(g.nodes.size(), 2u);
+	const auto* t = nodeNear(g, 10, 0, 0.3);
+	const auto* d = nodeNear(g, 10, 4.2, 0.3);
+	ASSERT_TRUE(t && d);
+	EXPECT_EQ(t->degree, 3u);
+	EXPECT_EQ(d->degree, 1u);
+	EXPECT_EQ(d->type, laser::TMeetPointType::DeadEnd);
+	// One edge, junction -> dead end; driving back out is no re-visit of
+	// the junction, and the path goes on from it.
+	ASSERT_EQ(g.edges.size(), 1u);
+	EXPECT_EQ(g.edges[0].from, t->id);
+	EXPECT_EQ(g.edges[0].to, d->id);
+	EXPECT_NEAR(g.edges[0].relPose.mean.norm(), 4.2, 0.3);
+	EXPECT_EQ(b.revisits(), 0u);
+	EXPECT_EQ(b.anchorNode(), static_cast<int>(t->id));
+	// The dead end's only exit, and the junction's way into the branch,
+	// are explored.
+	EXPECT_TRUE(d->exits.at(0).explored);
+	int north = 0;
+	for (const auto& e : t->exits)
+		if (std::abs(mrpt::math::wrapToPi(e.bearing - M_PI / 2)) < 0.3)
+			north += e.explored ? 1 : -100;
+	EXPECT_EQ(north, 1);
+	// Without dead ends: the junction alone.
+	gvg::TGvgBuilderOptions off;
+	off.dead_end_distance = 0;
+	EXPECT_EQ(
+	    driveWorld(
+	        w, {{2, 0}, {10, 0}, {10, 3.5}, {10, 0}, {25, 0}}, 0, 1e9, off)
+	        .graph()
+	        .nodes.size(),
+	    1u);
 }
 
 TEST(CGvgBuilder, odometryJumpBreaksThePath)

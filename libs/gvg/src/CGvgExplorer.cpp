@@ -493,7 +493,7 @@ void CGvgExplorer::control(const TRobotScan& in, double& v, double& w)
 		if (deadEnd && m_prevNode >= 0 &&
 		    (pw - m_lastNodePos).norm() < m_graph.nodes[m_prevNode].clearance)
 			return;
-		if (deadEnd && !enclosedDeadEnd(
+		if (deadEnd && !m_openSpaces.enclosedDeadEnd(
 		                   pw, m.clearance, m.exitBearings.front() + pose.phi))
 			return;
 		if (deadEnd && lookedThrough(pw))

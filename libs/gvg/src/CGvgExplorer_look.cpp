@@ -58,13 +58,13 @@ void CGvgExplorer::lookStep(
 			const double d = (pw - c.position).norm();
 			// The ends of a room's axis, perhaps (axisJunction()).
 			if (!lookedThrough(pw) && d >= kAxisEndMin && d < kAxisFarEnd &&
-			    enclosedDeadEnd(
+			    m_openSpaces.enclosedDeadEnd(
 			        pw, m.clearance, m.exitBearings.front() + pose.phi))
 				addView(m_lookAxisEnds, pw, m_opts.track_distance);
 			if (lookedThrough(pw) || d < m_opts.leave_distance + kLookBeyond ||
 			    std::abs(wrapToPi(bearing(c.position, pw) - back)) <
 			        kSameExitAngle ||
-			    !enclosedDeadEnd(
+			    !m_openSpaces.enclosedDeadEnd(
 			        pw, m.clearance, m.exitBearings.front() + pose.phi))
 				continue;
 			addView(m_lookDeadEnds, pw, m_opts.track_distance);

@@ -325,21 +325,6 @@ void CGvgExplorer::voteBranches(
 	}
 }
 
-bool CGvgExplorer::enclosedDeadEnd(
-    const TPoint2D& at, double clearance, double exitBearing) const
-{
-	// Walls must close the half beyond the end: a way seen open there (a
-	// GVG fragment of a partial view, beside a column) is no dead end.
-	const double reach = 1.5 * clearance + 0.3;
-	for (int k = -kEndSectors; k <= kEndSectors; k++)
-	{
-		const double b = exitBearing + M_PI + k * kEndSectorStep;
-		if (m_openSpaces.seenFreeRay(at, b, 0.5 * clearance, reach))
-			return false;
-	}
-	return true;
-}
-
 double CGvgExplorer::arrivalBearing(
     const TPoint2D& at, const TPose2D& pose) const
 {

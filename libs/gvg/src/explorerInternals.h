@@ -87,9 +87,6 @@ inline constexpr size_t kFrontierWindow = 50;
 inline const double kDropCone = mrpt::DEG2RAD(60.0);
 // [m] equidistance to two obstacles
 inline constexpr double kRidgeTolerance = 0.25;
-// Rays checking that walls close a dead end: +-80 deg about the way on.
-inline constexpr int kEndSectors = 8;
-inline constexpr double kEndSectorStep = mrpt::DEG2RAD(10.0);
 // [m] nearest obstacle farther
 inline constexpr double kOpenSpaceDistance = 1.5;
 // A dead end this clear is a room's end seen from its door: looked around at

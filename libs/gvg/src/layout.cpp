@@ -19,6 +19,7 @@ void TLayoutOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(prior_sigma_deg, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(robust_rounds, int, c, s);
 	MRPT_LOAD_CONFIG_VAR(robust_chi2, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(anchor_at_junction, bool, c, s);
 	ASSERT_GT_(prior_sigma_deg, 0.0);
 	ASSERT_GT_(robust_chi2, 0.0);
 	ASSERTMSG_(
@@ -43,6 +44,10 @@ void TLayoutOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    robust_chi2,
 	    "squared Mahalanobis residual beyond which an edge is downweighted");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    anchor_at_junction,
+	    "anchor each part of the map at its first node of degree >= 2, not "
+	    "at its first node (a dead end is a poor anchor)");
 }
 
 mrpt::poses::CPosePDFGaussianInf toInformationForm(
@@ -136,18 +141,35 @@ void optimizeLayout(TGvgGraph& g, const TLayoutOptions& opts)
 
 	std::vector<mrpt::poses::CPose2D> guess(N);
 	std::vector<bool> placed(N, false);
-	for (uint32_t root = 0; root < N; root++)
+	for (uint32_t first = 0; first < N; first++)
 	{
-		if (placed[root])
+		if (placed[first])
 			continue;
 		// Ascending scan: the first unplaced id is its component's lowest.
-		guess[root] = mrpt::poses::CPose2D(g.nodes[root].pose);
-		placed[root] = true;
-		std::vector<uint32_t> comp = {root};
-		composeBfs(g, inc, false, {root}, guess, placed, comp);
-		composeBfs(
-		    g, inc, true, std::deque<uint32_t>(comp.begin(), comp.end()), guess,
-		    placed, comp);
+		uint32_t root = first;
+		std::vector<uint32_t> comp;
+		for (int pass = 0; pass < 2; pass++)
+		{
+			guess[root] = mrpt::poses::CPose2D(g.nodes[root].pose);
+			placed[root] = true;
+			comp = {root};
+			composeBfs(g, inc, false, {root}, guess, placed, comp);
+			composeBfs(
+			    g, inc, true, std::deque<uint32_t>(comp.begin(), comp.end()),
+			    guess, placed, comp);
+			if (!opts.anchor_at_junction || g.nodes[root].degree >= 2)
+				break;
+			uint32_t junction = root;
+			for (const uint32_t n : comp)
+				if (g.nodes[n].degree >= 2 &&
+				    (junction == root || n < junction))
+					junction = n;
+			if (junction == root)
+				break;
+			for (const uint32_t n : comp)
+				placed[n] = false;
+			root = junction;
+		}
 
 		size_t numEdges = 0;
 		for (const uint32_t n : comp)

@@ -120,6 +120,37 @@ TEST(GvgLayout, TreeKeepsComposedPoses)
 	}
 }
 
+// A tree whose first node is a dead end (degree 1): with anchor_at_junction
+// the junction keeps its odometry pose and the dead end is placed from it.
+TEST(GvgLayout, AnchorAtTheFirstJunction)
+{
+	TGvgGraph g;
+	addNode(g, {0.0, 0.0, 0.0});  // dead end, seen 0.4 m off
+	addNode(g, {5.0, 1.0, 0.2});  // junction
+	addNode(g, {9.0, 1.0, 0.0});  // junction
+	g.nodes[0].degree = 1;
+	g.nodes[1].degree = g.nodes[2].degree = 3;
+	const CPose2D a(4.6, 1.0, 0.2), b(4.0, -0.8, -0.2);
+	addEdge(g, 0, 1, a);
+	addEdge(g, 1, 2, b);
+
+	gvgmap::gvg::optimizeLayout(g);
+	EXPECT_DOUBLE_EQ(g.nodes[0].mapPose.x, 0.0);
+	EXPECT_NEAR(g.nodes[1].mapPose.x, 4.6, 1e-9);
+
+	gvgmap::gvg::TLayoutOptions o;
+	o.anchor_at_junction = true;
+	gvgmap::gvg::optimizeLayout(g, o);
+	const CPose2D p1(g.nodes[1].pose);
+	EXPECT_DOUBLE_EQ(g.nodes[1].mapPose.x, 5.0);
+	EXPECT_DOUBLE_EQ(g.nodes[1].mapPose.y, 1.0);
+	const CPose2D p0 = p1 + (CPose2D() - a), p2 = p1 + b;
+	EXPECT_NEAR(g.nodes[0].mapPose.x, p0.x(), 1e-9);
+	EXPECT_NEAR(g.nodes[0].mapPose.y, p0.y(), 1e-9);
+	EXPECT_NEAR(g.nodes[2].mapPose.x, p2.x(), 1e-9);
+	EXPECT_NEAR(g.nodes[2].mapPose.y, p2.y(), 1e-9);
+}
+
 // A node reachable only through a revisit edge is still placed, by walking
 // that edge backwards.
 TEST(GvgLayout, RevisitOnlyNodeIsPlaced)

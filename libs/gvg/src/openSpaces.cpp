@@ -105,6 +105,19 @@ bool COpenSpaceMapper::isWall(double x, double y) const
 	return m_walls.count(wallKey(x, y)) > 0;
 }
 
+bool COpenSpaceMapper::enclosedDeadEnd(
+    const mrpt::math::TPoint2D& at, double clearance, double exitBearing) const
+{
+	constexpr int kEndSectors = 8;  // +-80 deg in steps of 10
+	const double step = mrpt::DEG2RAD(10.0);
+	const double reach = 1.5 * clearance + 0.3;
+	for (int k = -kEndSectors; k <= kEndSectors; k++)
+		if (seenFreeRay(
+		        at, exitBearing + M_PI + k * step, 0.5 * clearance, reach))
+			return false;
+	return true;
+}
+
 bool COpenSpaceMapper::seenFreeRay(
     const TPoint2D& p, double bearing, double d0, double d1) const
 {

@@ -189,6 +189,7 @@ TMapBuildResult CMapBuilderApp::run(
 	CPose2D pose, poseAtLastScan;
 	gvg::CGvgBuilder builder(options.builder);
 	gvg::COpenSpaceMapper openSpaces(options.openSpaces);
+	builder.setSeenSpace(&openSpaces);
 	TScanResult sr;
 	CPose2D odo, odoAtLastScan;
 	bool haveScan = false;

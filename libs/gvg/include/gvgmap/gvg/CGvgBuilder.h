@@ -35,6 +35,8 @@
 
 namespace gvgmap::gvg
 {
+class COpenSpaceMapper;
+
 struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 {
 	/** [m] observations farther from the robot are ignored: the hypothesis
@@ -60,11 +62,14 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	double near_distance = 2.5;
 	/** [m] > 0: a dead end (a closed end of the local GVG) becomes a node
 	 * once the robot has come this close to it, i.e. drove to the end
-	 * (passing by, the end of a side branch is a room or a door niche).
-	 * 0 (default): no dead-end nodes. 0.8 maps every meet-point of the
-	 * simulated loop and 3x3-grid explorations, but the re-visits of
-	 * look-alike room ends bend the layout of whole buildings (README) */
-	double dead_end_distance = 0;
+	 * (passing by, the end of a side branch is a room or a door niche),
+	 * and no way beyond it was seen open (setSeenSpace()). It is a leaf of
+	 * the node the robot came from. 0: no dead-end nodes (0.8) */
+	double dead_end_distance = 0.8;
+	/** [m] a known dead end is re-visited from a node other than the one
+	 * it hangs from only when nearer than this: rooms' ends look alike
+	 * (0.5) */
+	double dead_end_revisit_distance = 0.5;
 	/** [m] unconfirmed tracks are dropped once the robot is this far past
 	 * them (4.0) */
 	double reject_distance = 4.0;
@@ -152,6 +157,10 @@ public:
 	using TRevisitEvidence =
 	    std::function<double(const TMeetPoint& seen, const TMeetPoint& known)>;
 	void setRevisitEvidence(TRevisitEvidence f) { m_evidence = std::move(f); }
+	/** The free space seen so far (may be null): a dead end becomes a node
+	 * only if no way beyond it was seen open
+	 * (COpenSpaceMapper::enclosedDeadEnd()). Not owned. */
+	void setSeenSpace(const COpenSpaceMapper* s) { m_seenSpace = s; }
 
 	void processScan(const TBuilderInput& in);
 	/** At the end of the log: the junctions seen beside recorded ones but
@@ -208,6 +217,15 @@ private:
 	void observeMeetPoint(
 	    const TLocalMeetPoint& mp, const TBuilderInput& in, bool deadEnd);
 	void confirm(TTrack& t, const TBuilderInput& in);
+	/** Whether an edge joins nodes a and b. */
+	bool adjacent(uint32_t a, int b) const;
+	/** Whether no way beyond a dead-end track was seen open (true without
+	 * a seen space). */
+	bool enclosed(const TTrack& t) const;
+	/** Whether a dead-end track lies inside the clearance disc of a
+	 * junction (node or track seen min_observations times): part of its
+	 * open space, a door niche beside it. */
+	bool insideJunction(const TTrack& t) const;
 	std::vector<double> exitBearingsOf(const TTrack& t) const;
 	laser::TMeetPointType classify(
 	    const std::vector<double>& exits, double arrivalHeading,
@@ -225,6 +243,7 @@ private:
 
 	TGvgBuilderOptions m_opts;
 	TRevisitEvidence m_evidence;
+	const COpenSpaceMapper* m_seenSpace = nullptr;
 	TGvgGraph m_graph;
 	std::vector<TTrack> m_tracks;
 	std::vector<TJunctionSighting> m_sightings;  //!< see finish()

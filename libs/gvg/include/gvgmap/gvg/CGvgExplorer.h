@@ -215,11 +215,6 @@ private:
 	void voteBranches(
 	    TCandidate& c, const TLocalGvg& L,
 	    const mrpt::math::TPose2D& pose) const;
-	/** Whether no way beyond a dead end at `at` (exit at exitBearing) was
-	 * seen open, within 1.5 x its clearance + 0.3 m. */
-	bool enclosedDeadEnd(
-	    const mrpt::math::TPoint2D& at, double clearance,
-	    double exitBearing) const;
 	/** The way the robot came into `at`: the bearing to where the driven
 	 * path last crossed the exit circle (else the reverse heading). */
 	double arrivalBearing(

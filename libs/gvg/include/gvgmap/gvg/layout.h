@@ -3,7 +3,8 @@
  * edges; re-visits close loops and make the layout globally consistent).
  *
  * optimizeLayout() works on each connected component separately:
- *  1. the component's root is its lowest node id; it keeps its odometry pose
+ *  1. the component's root is its lowest node id (with anchor_at_junction:
+ *     its lowest id of degree >= 2, if any); it keeps its odometry pose
  *     (TMeetPoint::pose) as map pose, which anchors the map frame to the
  *     odometry frame and is never moved by the optimiser;
  *  2. initial guesses: breadth-first composition of the edges' relPose means
@@ -38,6 +39,10 @@ struct TLayoutOptions : public mrpt::config::CLoadableOptions
 	 * and the layout is solved again; 0 = plain least squares */
 	int robust_rounds = 0;
 	double robust_chi2 = 9;
+	/** Anchor each component at its lowest id of degree >= 2 (a junction
+	 * or a bend) rather than its lowest id: a dead end's position swings
+	 * with the view, a poor anchor (gvgmap-build: true) */
+	bool anchor_at_junction = false;
 
 	void loadFromConfigFile(
 	    const mrpt::config::CConfigFileBase& c, const std::string& s) override;

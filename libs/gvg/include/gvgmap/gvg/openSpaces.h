@@ -76,6 +76,14 @@ public:
 	bool seenFreeBand(
 	    const mrpt::math::TPoint2D& p, double bearing, double d0, double d1,
 	    double halfWidth) const;
+	/** Whether no way beyond a dead end at `at` (exit at exitBearing) was
+	 * seen open: rays over +-80 deg about the way on, from half its
+	 * clearance to 1.5 x its clearance + 0.3 m. A way seen open there (a
+	 * door passed through, a corridor going on, a GVG fragment of a partial
+	 * view) is no dead end. */
+	bool enclosedDeadEnd(
+	    const mrpt::math::TPoint2D& at, double clearance,
+	    double exitBearing) const;
 	/** Whether the cell of (x, y) was seen free and holds no return. */
 	bool isFree(double x, double y) const;
 	/** Marks the cell of (x, y) as holding a return (an obstacle seen by

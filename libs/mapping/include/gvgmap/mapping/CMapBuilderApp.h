@@ -42,11 +42,12 @@ struct TMapBuildOptions
 	/** section [layout]; prior_sigma < 0 (the default) is "auto": 0.3 m
 	 * when the input carries corrected poses (CARMEN *-corrected logs:
 	 * the odometry is already right, the edges alone bend it), off for
-	 * raw odometry */
+	 * raw odometry; anchor_at_junction */
 	gvg::TLayoutOptions layout = []
 	{
 		gvg::TLayoutOptions o;
 		o.prior_sigma = -1;
+		o.anchor_at_junction = true;
 		return o;
 	}();
 	gvg::TOpenSpaceOptions openSpaces;  //!< section [open_spaces]
@@ -74,7 +75,7 @@ struct TMapBuildResult
 	bool partial = false;
 	std::string error;
 	double laserUsPerScanMedian = 0;  //!< front-end + GVG update [us]
-	size_t localGvgScans = 0;  //!< scans whose local GVG was computed
+	size_t localGvgScans = 0;         //!< scans whose local GVG was computed
 	double wallTimeS = 0;
 	size_t revisits = 0, rejectedHypotheses = 0;
 	size_t icpAccepted = 0, icpRejected = 0;
