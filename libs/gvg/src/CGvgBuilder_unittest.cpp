@@ -147,8 +147,9 @@ TEST(CGvgBuilder, aDeadEndIsALeafOfTheJunctionItWasReachedFrom)
 	    {{-1, -1}, {31, -1}},   {{31, -1}, {31, 1}},  {{-1, -1}, {-1, 1}},
 	    {{-1, 1}, {9.2, 1}},    {{10.8, 1}, {31, 1}}, {{9.2, 1}, {9.2, 5}},
 	    {{10.8, 1}, {10.8, 5}}, {{9.2, 5}, {10.8, 5}}};
-	const auto b =
-	    driveWorld(w, {{2, 0}, {10, 0}, {10, 3.5}, {10, 0}, {25, 0}});
+	const std::vector<TPoint2D> wps = {
+	    {2, 0}, {10, 0}, {10, 3.5}, {10, 0}, {25, 0}};
+	const auto b = driveWorld(w, wps);
 	const auto& g = b.graph();
 	ASSERT_EQ(g.nodes.size(), 2u);
 	const auto* t = nodeNear(g, 10, 0, 0.3);
@@ -168,26 +169,26 @@ TEST(CGvgBuilder, aDeadEndIsALeafOfTheJunctionItWasReachedFrom)
 	// The dead end's only exit, and the junction's way into the branch,
 	// are explored.
 	EXPECT_TRUE(d->exits.at(0).explored);
-	int north = 0;
-	for (const auto& e : t->exits)
-		if (std::abs(mrpt::math::wrapToPi(e.bearing - M_PI / 2)) < 0.3)
-			north += e.explored ? 1 : -100;
-	EXPECT_EQ(north, 1);
+	const auto north = std::min_element(
+	    t->exits.begin(), t->exits.end(),
+	    [](const auto& a, const auto& b)
+	    {
+		    return std::abs(mrpt::math::wrapToPi(a.bearing - M_PI / 2)) <
+		           std::abs(mrpt::math::wrapToPi(b.bearing - M_PI / 2));
+	    });
+	EXPECT_NEAR(mrpt::math::wrapToPi(north->bearing - M_PI / 2), 0, 0.3);
+	EXPECT_TRUE(north->explored);
 	// Without dead ends: the junction alone.
 	gvg::TGvgBuilderOptions off;
 	off.dead_end_distance = 0;
-	EXPECT_EQ(
-	    driveWorld(
-	        w, {{2, 0}, {10, 0}, {10, 3.5}, {10, 0}, {25, 0}}, 0, 1e9, off)
-	        .graph()
-	        .nodes.size(),
-	    1u);
+	EXPECT_EQ(driveWorld(w, wps, 0, 1e9, off).graph().nodes.size(), 1u);
 }
 
 TEST(CGvgBuilder, odometryJumpBreaksThePath)
 {
-	// Same drive as above up to the second junction; without the jump it
-	// gives the edge T1 -> T2 (checked first, so this test can fail).
+	// The drive of ladderLoopClosesAtTheStartJunction up to the second
+	// junction; without the jump it gives the edge T1 -> T2 (checked
+	// first, so this test can fail).
 	const std::vector<TPoint2D> wps = {{0, 0}, {20, 0}, {20, 10}, {8, 10}};
 	const auto ok = driveLadder(wps);
 	ASSERT_EQ(ok.graph().nodes.size(), 2u);
