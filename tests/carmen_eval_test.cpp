@@ -76,13 +76,14 @@ void evaluate(const TCase& c)
 
 TEST(carmenEval, intelMeetPointsMatchReferenceJunctions)
 {
-	// measured: 0.69 / 0.69, median error 0.15 m
+	// measured: 0.72 / 0.67, median error 0.14 m
 	evaluate({"intel-corrected.log.gz", 0.65, 0.65, 0.25});
 }
 
 TEST(carmenEval, freiburg079MeetPointsMatchReferenceJunctions)
 {
-	// measured: 0.67 / 0.78, median error 0.35 m (0.64 / 0.70 before the
-	// offset-door pairs were split)
-	evaluate({"freiburg-079-corrected.log.gz", 0.62, 0.74, 0.45});
+	// measured: 0.72 / 0.80, median error 0.37 m (0.68 / 0.80 with the
+	// wider re-visit gate, 0.64 / 0.70 before the offset-door pairs were
+	// split)
+	evaluate({"freiburg-079-corrected.log.gz", 0.69, 0.76, 0.45});
 }
