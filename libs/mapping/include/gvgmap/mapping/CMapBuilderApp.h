@@ -42,7 +42,8 @@ struct TMapBuildOptions
 	/** section [layout]; prior_sigma < 0 (the default) is "auto": 0.3 m
 	 * when the input carries corrected poses (CARMEN *-corrected logs:
 	 * the odometry is already right, the edges alone bend it), off for
-	 * raw odometry; anchor_at_junction */
+	 * raw odometry; each part of the map anchored at its first junction
+	 * (anchor_at_junction: the first node may be a dead end) */
 	gvg::TLayoutOptions layout = []
 	{
 		gvg::TLayoutOptions o;
