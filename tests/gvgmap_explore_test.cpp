@@ -559,6 +559,33 @@ TEST(gvgmap_explore, gvgmapBuildMapsAWholeBuildingExploration)
 	}
 }
 
+TEST(gvgmap_explore, gvgmapBuildMapsSmallWorldExplorationsExactly)
+{
+	// gvgmap-build on the explorer's recordings (raw odometry, ICP and the
+	// walls' heading): every meet-point, dead ends included, and the true
+	// topology (dead ends are leaves of the junction they hang from).
+	for (const std::string w :
+	     {"straight", "l_turn", "t_junction", "dead_end", "crossing", "hallway",
+	      "loop"})
+	{
+		std::string out;
+		explore(w, {"--seed", "1"}, -1, &out);
+		const auto b = buildMap(out + "/explore.rawlog", out + "/built");
+		ASSERT_EQ(b.exitCode, 0) << w << ": " << b.err;
+		const auto e = runShell(
+		    shellQuote(std::string(GVGMAP_BINARY_DIR) + "/bin/gvgmap-eval") +
+		        " --map " + shellQuote(out + "/built/map.gvgmap") + " --gt " +
+		        shellQuote(out + "/ground_truth.json"),
+		    out);
+		ASSERT_EQ(e.exitCode, 0) << e.err;
+		const auto ev = nlohmann::json::parse(e.out);
+		EXPECT_DOUBLE_EQ(ev["meet_points"]["precision"].get<double>(), 1.0)
+		    << w;
+		EXPECT_DOUBLE_EQ(ev["meet_points"]["recall"].get<double>(), 1.0) << w;
+		EXPECT_TRUE(ev["topology_equal"].get<bool>()) << w;
+	}
+}
+
 TEST(gvgmap_explore, otherSeedsAndAStartFacingAWall)
 {
 	for (const std::string w : {"t_junction", "crossing"})
