@@ -43,6 +43,23 @@ const char* const kNoBuildingMaps = GVGMAP_SHARED_DIR
     "/datasets/maps/ absent (../shared/datasets not beside "
     "the repository)";
 
+// gvgmap-build on the recording of the exploration in `out`, scored by
+// gvgmap-eval --gt; null (and a test failure) if either fails.
+nlohmann::json buildAndScore(const std::string& out)
+{
+	const auto b = buildMap(out + "/explore.rawlog", out + "/built");
+	EXPECT_EQ(b.exitCode, 0) << out << ": " << b.err;
+	const auto e = runShell(
+	    shellQuote(std::string(GVGMAP_BINARY_DIR) + "/bin/gvgmap-eval") +
+	        " --map " + shellQuote(out + "/built/map.gvgmap") + " --gt " +
+	        shellQuote(out + "/ground_truth.json"),
+	    out);
+	EXPECT_EQ(e.exitCode, 0) << e.err;
+	if (b.exitCode != 0 || e.exitCode != 0)
+		return nullptr;
+	return nlohmann::json::parse(e.out);
+}
+
 // [m] from (x, y) to the nearest node of degree >= 3 of a map.json
 double nearestJunction(const nlohmann::json& map, double x, double y)
 {
@@ -538,15 +555,8 @@ TEST(gvgmap_explore, gvgmapBuildMapsAWholeBuildingExploration)
 		    maps + "lab_intel.png",
 		    {"--resolution", "0.05", "--max-time", "2400", "--seed", seed}, -1,
 		    &out);
-		const auto b = buildMap(out + "/explore.rawlog", out + "/built");
-		ASSERT_EQ(b.exitCode, 0) << b.err;
-		const auto e = runShell(
-		    shellQuote(std::string(GVGMAP_BINARY_DIR) + "/bin/gvgmap-eval") +
-		        " --map " + shellQuote(out + "/built/map.gvgmap") + " --gt " +
-		        shellQuote(out + "/ground_truth.json"),
-		    out);
-		ASSERT_EQ(e.exitCode, 0) << e.err;
-		const auto ev = nlohmann::json::parse(e.out);
+		const auto ev = buildAndScore(out);
+		ASSERT_FALSE(ev.is_null()) << "seed " << seed;
 		const auto& j = ev["junctions"];
 		EXPECT_GE(j["precision"].get<double>(), minPrecision)
 		    << "seed " << seed;
@@ -570,15 +580,8 @@ TEST(gvgmap_explore, gvgmapBuildMapsSmallWorldExplorationsExactly)
 	{
 		std::string out;
 		explore(w, {"--seed", "1"}, -1, &out);
-		const auto b = buildMap(out + "/explore.rawlog", out + "/built");
-		ASSERT_EQ(b.exitCode, 0) << w << ": " << b.err;
-		const auto e = runShell(
-		    shellQuote(std::string(GVGMAP_BINARY_DIR) + "/bin/gvgmap-eval") +
-		        " --map " + shellQuote(out + "/built/map.gvgmap") + " --gt " +
-		        shellQuote(out + "/ground_truth.json"),
-		    out);
-		ASSERT_EQ(e.exitCode, 0) << e.err;
-		const auto ev = nlohmann::json::parse(e.out);
+		const auto ev = buildAndScore(out);
+		ASSERT_FALSE(ev.is_null()) << w;
 		EXPECT_DOUBLE_EQ(ev["meet_points"]["precision"].get<double>(), 1.0)
 		    << w;
 		EXPECT_DOUBLE_EQ(ev["meet_points"]["recall"].get<double>(), 1.0) << w;

@@ -438,11 +438,8 @@ bool CGvgBuilder::enclosed(const TTrack& t) const
 {
 	if (!m_seenSpace || t.exits.empty())
 		return true;
-	const auto most = std::max_element(
-	    t.exits.begin(), t.exits.end(),
-	    [](const auto& a, const auto& b) { return a.votes < b.votes; });
 	return m_seenSpace->enclosedDeadEnd(
-	    t.position(), t.clearanceSum / t.count, most->bearing);
+	    t.position(), t.clearanceSum / t.count, t.mostSeenExit());
 }
 
 bool CGvgBuilder::insideJunction(const TTrack& t) const
@@ -476,10 +473,7 @@ void CGvgBuilder::confirm(TTrack& t, const TBuilderInput& in)
 	if (t.deadEnd && exits.size() != 1 && !t.exits.empty())
 	{
 		// A dead end has one way out: the most seen.
-		const auto most = std::max_element(
-		    t.exits.begin(), t.exits.end(),
-		    [](const auto& a, const auto& b) { return a.votes < b.votes; });
-		exits = {most->bearing};
+		exits = {t.mostSeenExit()};
 	}
 	seen.degree = static_cast<uint32_t>(exits.size());
 	seen.clearance = t.clearanceSum / t.count;

@@ -29,6 +29,7 @@
 #include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/poses/CPose2D.h>
 
+#include <algorithm>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -205,6 +206,15 @@ private:
 		bool deadEnd = false;          // a track of dead-end views
 		mrpt::math::TPoint2D nearSum;  // of the views within near_distance
 		uint32_t nearCount = 0;
+		/** Bearing of the exit with the most votes; exits not empty. */
+		double mostSeenExit() const
+		{
+			return std::max_element(
+			           exits.begin(), exits.end(),
+			           [](const auto& a, const auto& b)
+			           { return a.votes < b.votes; })
+			    ->bearing;
+		}
 		mrpt::math::TPoint2D position() const
 		{
 			return nearCount >= 2 ? nearSum * (1.0 / nearCount)
