@@ -76,14 +76,17 @@ void evaluate(const TCase& c)
 
 TEST(carmenEval, intelMeetPointsMatchReferenceJunctions)
 {
-	// measured: 0.72 / 0.67, median error 0.14 m
-	evaluate({"intel-corrected.log.gz", 0.65, 0.65, 0.25});
+	// measured: 0.77 / 0.67, median error 0.13 m (0.72 / 0.67 before
+	// junctions needed three exits the seen walls do not close)
+	evaluate({"intel-corrected.log.gz", 0.72, 0.65, 0.25});
 }
 
 TEST(carmenEval, freiburg079MeetPointsMatchReferenceJunctions)
 {
-	// measured: 0.72 / 0.80, median error 0.37 m (0.68 / 0.80 with the
-	// wider re-visit gate, 0.64 / 0.70 before the offset-door pairs were
-	// split)
-	evaluate({"freiburg-079-corrected.log.gz", 0.69, 0.76, 0.45});
+	// measured: 0.76 / 0.73, median error 0.32 m (0.72 / 0.80 before
+	// junctions needed three exits the seen walls do not close: four true
+	// ones, whose way bends behind a room's wall or furniture, are lost;
+	// 0.68 / 0.80 with the wider re-visit gate, 0.64 / 0.70 before the
+	// offset-door pairs were split)
+	evaluate({"freiburg-079-corrected.log.gz", 0.72, 0.7, 0.45});
 }

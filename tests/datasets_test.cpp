@@ -93,8 +93,9 @@ TEST(datasets, makeSimDatasets)
 	EXPECT_EQ(grid["dead_ends"].get<int>(), 12);
 	EXPECT_GE(grid["revisits"].get<int>(), 9);  // measured: 12
 	// Every meet-point, dead ends included: loop and grid3x3 exactly; the
-	// office's (measured 0.93 / 0.93: one room's end missed, one door
-	// niche taken for a dead end).
+	// office's (measured 0.94 / 1.00: one door niche taken for a dead end;
+	// 0.93 / 0.93 before junctions needed three exits the seen walls do
+	// not close).
 	auto meetPoints = [&](const std::string& w)
 	{ return readJson(out + "/" + w + "/eval.json")["meet_points"]; };
 	for (const std::string w : {"loop", "grid3x3"})
@@ -104,9 +105,11 @@ TEST(datasets, makeSimDatasets)
 	}
 	EXPECT_GE(meetPoints("office")["precision"].get<double>(), 0.9);
 	EXPECT_GE(meetPoints("office")["recall"].get<double>(), 0.9);
-	// office: every door junction found, and false ones inside the rooms
-	// (measured: recall 1.0, precision 0.42).
+	// office: every door junction found, and none inside the rooms: their
+	// walls close the ways the far views saw open (precision 0.42 before
+	// [gvg_builder] closed_exit_reach).
 	EXPECT_DOUBLE_EQ(junctions("office")["recall"].get<double>(), 1.0);
+	EXPECT_DOUBLE_EQ(junctions("office")["precision"].get<double>(), 1.0);
 	// measured: 0.02 m (0.27 m while re-visits rotated the heading by the
 	// alignment of the exits, which bent the layout)
 	EXPECT_LT(junctions("office")["median_error_m"].get<double>(), 0.1);

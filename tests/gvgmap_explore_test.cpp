@@ -535,8 +535,10 @@ TEST(gvgmap_explore, buildingMapsMeetTheIssueTargetsOnSeedsOneToFive)
 
 // gvgmap-build on what the explorer recorded in a whole building (Intel,
 // default odometry noise): the robot's raw odometry, ICP every 0.3 m and
-// the walls' heading, no re-localisation. Measured 2026-12-24: junction
-// precision / recall 0.60 / 0.91 (seed 1) and 0.58 / 0.88 (seed 2); 0.17 /
+// the walls' heading, no re-localisation. Measured 2026-12-24 (fifth
+// session): junction precision / recall 0.74 / 0.85 (seed 1) and 0.83 /
+// 0.88 (seed 2), 0.60 / 0.91 and 0.58 / 0.88 before junctions needed three
+// exits the seen walls do not close ([gvg_builder] closed_exit_reach); 0.17 /
 // 0.33 and 0.09 / 0.18 before ICP paired every point, for 200 iterations
 // and within a fixed distance (its heading erred by +0.084 deg a match on
 // Freiburg 079: 85 deg over a run; now +0.024) and before re-visits
@@ -547,7 +549,7 @@ TEST(gvgmap_explore, gvgmapBuildMapsAWholeBuildingExploration)
 	if (maps.empty())
 		GTEST_SKIP() << kNoBuildingMaps;
 	const std::vector<std::tuple<std::string, double, double>> floors = {
-	    {"1", 0.5, 0.85}, {"2", 0.5, 0.8}};
+	    {"1", 0.65, 0.8}, {"2", 0.7, 0.8}};
 	for (const auto& [seed, minPrecision, minRecall] : floors)
 	{
 		std::string out;
@@ -561,11 +563,12 @@ TEST(gvgmap_explore, gvgmapBuildMapsAWholeBuildingExploration)
 		EXPECT_GE(j["precision"].get<double>(), minPrecision)
 		    << "seed " << seed;
 		EXPECT_GE(j["recall"].get<double>(), minRecall) << "seed " << seed;
-		// Every meet-point, the rooms' dead ends too (measured 0.65 / 0.69
-		// and 0.63 / 0.61; 0.63-0.66 / 0.53 without dead-end nodes).
+		// Every meet-point, the rooms' dead ends too (measured 0.71 / 0.66
+		// and 0.77 / 0.66; 0.65 / 0.69 and 0.63 / 0.61 before the closed
+		// exits, 0.63-0.66 / 0.53 without dead-end nodes).
 		const auto& all = ev["meet_points"];
-		EXPECT_GE(all["precision"].get<double>(), 0.6) << "seed " << seed;
-		EXPECT_GE(all["recall"].get<double>(), 0.58) << "seed " << seed;
+		EXPECT_GE(all["precision"].get<double>(), 0.65) << "seed " << seed;
+		EXPECT_GE(all["recall"].get<double>(), 0.6) << "seed " << seed;
 	}
 }
 
@@ -573,10 +576,12 @@ TEST(gvgmap_explore, gvgmapBuildMapsSmallWorldExplorationsExactly)
 {
 	// gvgmap-build on the explorer's recordings (raw odometry, ICP and the
 	// walls' heading): every meet-point, dead ends included, and the true
-	// topology (dead ends are leaves of the junction they hang from).
+	// topology (dead ends are leaves of the junction they hang from). The
+	// obstacle world's column made two false junctions until the seen
+	// walls closed the way into its shadow.
 	for (const std::string w :
 	     {"straight", "l_turn", "t_junction", "dead_end", "crossing", "hallway",
-	      "loop"})
+	      "loop", "obstacle"})
 	{
 		std::string out;
 		explore(w, {"--seed", "1"}, -1, &out);

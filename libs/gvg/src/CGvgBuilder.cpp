@@ -20,6 +20,7 @@ void TGvgBuilderOptions::loadFromConfigFile(
 	MRPT_LOAD_CONFIG_VAR(offset_pair_separation, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(min_observations, uint64_t, c, s);
 	MRPT_LOAD_CONFIG_VAR(confirm_distance, double, c, s);
+	MRPT_LOAD_CONFIG_VAR(closed_exit_reach, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(near_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(dead_end_distance, double, c, s);
 	MRPT_LOAD_CONFIG_VAR(dead_end_revisit_distance, double, c, s);
@@ -67,6 +68,11 @@ void TGvgBuilderOptions::saveToConfigFile(
 	    confirm_distance,
 	    "[m] robot must come this close to confirm (and see it near or go "
 	    "away)");
+	MRPT_SAVE_CONFIG_VAR_COMMENT(
+	    closed_exit_reach,
+	    "[m] an exit every ray of which (+-30 deg) meets seen walls within "
+	    "the clearance + this is closed; a junction needs 3 open exits (0: "
+	    "off)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    near_distance, "[m] views this near give the position (two or more)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
@@ -298,7 +304,9 @@ void CGvgBuilder::observe(const TBuilderInput& in)
 		    !t.deadEnd || (t.minRobotDist <= m_opts.dead_end_distance &&
 		                   enclosed(t) && !insideJunction(t));
 		if (t.node < 0 && t.count >= m_opts.min_observations &&
-		    dist <= m_opts.confirm_distance && placed && reached)
+		    dist <= m_opts.confirm_distance && placed && reached &&
+		    (t.deadEnd || m_opts.closed_exit_reach <= 0 ||
+		     openExitsOf(t).size() >= 3))
 			confirm(t, in);
 		// Confirmed tracks stay while seen: later views of the same
 		// meet-point must not spawn a new one.
@@ -434,6 +442,32 @@ void CGvgBuilder::markExit(TMeetPoint& n, double bearing, int32_t edge)
 		n.exits[best].edge = edge;
 }
 
+std::vector<double> CGvgBuilder::openExitsOf(const TTrack& t) const
+{
+	if (!m_seenSpace || m_opts.closed_exit_reach <= 0)
+		return exitBearingsOf(t);
+	// Called on every scan for every track near the robot: recomputed only
+	// after a new view or a new scan in the seen space.
+	if (t.openExitsCount == t.count &&
+	    t.openExitsSpace == m_seenSpace->insertedScans())
+		return t.openExits;
+	const double clearance = t.clearanceSum / t.count;
+	t.openExits = exitBearingsOf(t);
+	t.openExits.erase(
+	    std::remove_if(
+	        t.openExits.begin(), t.openExits.end(),
+	        [&](double b)
+	        {
+		        return m_seenSpace->closedWay(
+		            t.position(), b, 30 * kDeg,
+		            clearance + m_opts.closed_exit_reach);
+	        }),
+	    t.openExits.end());
+	t.openExitsCount = t.count;
+	t.openExitsSpace = m_seenSpace->insertedScans();
+	return t.openExits;
+}
+
 bool CGvgBuilder::enclosed(const TTrack& t) const
 {
 	if (!m_seenSpace || t.exits.empty())
@@ -451,7 +485,8 @@ bool CGvgBuilder::insideJunction(const TTrack& t) const
 			return true;
 	for (const auto& o : m_tracks)
 		if (!o.deadEnd && o.count >= m_opts.min_observations &&
-		    (o.position() - p).norm() < o.clearanceSum / o.count)
+		    (o.position() - p).norm() < o.clearanceSum / o.count &&
+		    (m_opts.closed_exit_reach <= 0 || openExitsOf(o).size() >= 3))
 			return true;
 	return false;
 }

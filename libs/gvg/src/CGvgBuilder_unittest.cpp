@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <gvgmap/gvg/CGvgBuilder.h>
+#include <gvgmap/gvg/openSpaces.h>
 #include <gvgmap/laser/scanFilter.h>
 #include <mrpt/math/wrap2pi.h>
 #include <syntheticScan.h>
@@ -11,14 +12,18 @@ using mrpt::math::TPose2D;
 namespace
 {
 // Drives a world and feeds the builder; odometry = truth rotated by
-// `yawDriftPerM` per metre travelled (a biased gyro).
+// `yawDriftPerM` per metre travelled (a biased gyro). With `seen`, the
+// scans also build that seen space, which the builder is given (as
+// gvgmap-build does).
 gvg::CGvgBuilder driveWorld(
     const std::vector<test::TWall>& world, const std::vector<TPoint2D>& wps,
     double yawDriftPerM = 0, double jumpAtX = 1e9,
-    const gvg::TGvgBuilderOptions& opts = {})
+    const gvg::TGvgBuilderOptions& opts = {},
+    gvg::COpenSpaceMapper* seen = nullptr)
 {
 	bool jumped = false;
 	gvg::CGvgBuilder b(opts);
+	b.setSeenSpace(seen);
 	double travelled = 0;
 	mrpt::poses::CPose2D odo;
 	std::optional<TPose2D> prev;
@@ -51,6 +56,8 @@ gvg::CGvgBuilder driveWorld(
 		in.localGvg = &g;
 		in.truth = p;
 		b.processScan(in);
+		if (seen)
+			seen->insertScan(scan, odo.asTPose());
 	}
 	return b;
 }
@@ -182,6 +189,45 @@ TEST(CGvgBuilder, aDeadEndIsALeafOfTheJunctionItWasReachedFrom)
 	gvg::TGvgBuilderOptions off;
 	off.dead_end_distance = 0;
 	EXPECT_EQ(driveWorld(w, wps, 0, 1e9, off).graph().nodes.size(), 1u);
+}
+
+TEST(CGvgBuilder, aBranchIntoAColumnsShadowIsNoJunction)
+{
+	// gvgmap's obstacle world without its box: a corridor 3 m wide, and a
+	// column of radius 0.2 m 0.2 m from its north wall at x = 5. Seen from
+	// the east, the Voronoi vertex equidistant to both walls and the
+	// column, at (3.7, 0), has a branch into the column's shadow: open, so
+	// an exit. Once the robot is near, the seen walls close that way.
+	std::vector<test::TWall> w = {
+	    {{0, -1.5}, {24, -1.5}},
+	    {{0, 1.5}, {24, 1.5}},
+	    {{0, -1.5}, {0, 1.5}},
+	    {{24, -1.5}, {24, 1.5}}};
+	for (int k = 0; k < 12; k++)
+	{
+		const double a0 = k * M_PI / 6, a1 = (k + 1) * M_PI / 6;
+		w.push_back(
+		    {{5 + 0.2 * std::cos(a0), 1.1 + 0.2 * std::sin(a0)},
+		     {5 + 0.2 * std::cos(a1), 1.1 + 0.2 * std::sin(a1)}});
+	}
+	const std::vector<TPoint2D> wps = {{10, 0}, {1.5, 0}};
+	const auto junctionsNearTheColumn = [&](const gvg::CGvgBuilder& b)
+	{
+		int n = 0;
+		for (const auto& m : b.graph().nodes)
+			n += m.degree >= 3 &&
+			     std::hypot(m.truthPose.x - 5, m.truthPose.y) < 2.0;
+		return n;
+	};
+	gvg::COpenSpaceMapper seen;
+	const auto b = driveWorld(w, wps, 0, 1e9, {}, &seen);
+	EXPECT_EQ(junctionsNearTheColumn(b), 0);
+	// Without the check, a false junction.
+	gvg::TGvgBuilderOptions off;
+	off.closed_exit_reach = 0;
+	gvg::COpenSpaceMapper seen2;
+	EXPECT_GE(
+	    junctionsNearTheColumn(driveWorld(w, wps, 0, 1e9, off, &seen2)), 1);
 }
 
 TEST(CGvgBuilder, odometryJumpBreaksThePath)

@@ -118,6 +118,23 @@ bool COpenSpaceMapper::enclosedDeadEnd(
 	return true;
 }
 
+bool COpenSpaceMapper::closedWay(
+    const TPoint2D& at, double bearing, double halfFan, double reach) const
+{
+	const double fanStep = mrpt::DEG2RAD(5.0);
+	const double step = 0.5 * m_opts.cell_size;
+	for (double a = -halfFan; a <= halfFan + 1e-9; a += fanStep)
+	{
+		const double c = std::cos(bearing + a), s = std::sin(bearing + a);
+		bool hit = false;
+		for (double d = step; d <= reach && !hit; d += step)
+			hit = isOccupied(at.x + d * c, at.y + d * s);
+		if (!hit)
+			return false;
+	}
+	return true;
+}
+
 bool COpenSpaceMapper::seenFreeRay(
     const TPoint2D& p, double bearing, double d0, double d1) const
 {
@@ -141,6 +158,16 @@ bool COpenSpaceMapper::seenFreeBand(
 		if (!seenFreeRay(p + normal * (k * side), bearing, d0, d1))
 			return false;
 	return true;
+}
+
+bool COpenSpaceMapper::isOccupied(double x, double y) const
+{
+	const int cx = m_grid.x2idx(static_cast<float>(x));
+	const int cy = m_grid.y2idx(static_cast<float>(y));
+	if (cx < 0 || cy < 0 || cx >= static_cast<int>(m_grid.getSizeX()) ||
+	    cy >= static_cast<int>(m_grid.getSizeY()))
+		return false;
+	return m_grid.getCell(cx, cy) < m_opts.free_probability;
 }
 
 bool COpenSpaceMapper::isFree(double x, double y) const

@@ -185,3 +185,31 @@ TEST(openSpaces, seenFreeBandsNeedTheirWidth)
 	EXPECT_FALSE(m.seenFreeBand({2, 0.3}, 0.0, 0, 8, 0.4));
 	EXPECT_TRUE(m.seenFreeBand({2, 0.6}, 0.0, 0, 8, 0.4));
 }
+
+TEST(openSpaces, closedWayTellsANicheFromASideCorridor)
+{
+	// A corridor 2 m wide along x (y in [-1, 1]) with, on its north side, a
+	// niche 1 m wide and 0.4 m deep at x = 5 and a side corridor 2 m wide
+	// at x = 10 going north 8 m. Looked at from along the corridor.
+	const std::vector<TWall> w = {
+	    {{0, -1}, {20, -1}},    {{0, 1}, {4.5, 1}},
+	    {{4.5, 1}, {4.5, 1.4}}, {{4.5, 1.4}, {5.5, 1.4}},
+	    {{5.5, 1.4}, {5.5, 1}}, {{5.5, 1}, {9, 1}},
+	    {{9, 1}, {9, 9}},       {{11, 9}, {11, 1}},
+	    {{11, 1}, {20, 1}},     {{9, 9}, {11, 9}},
+	    {{0, -1}, {0, 1}},      {{20, -1}, {20, 1}}};
+	const auto m = lookRound(w, {{2, 0}, {5, 0}, {8, 0}, {10, 0}, {12, 0}});
+	const double fan = 30 * M_PI / 180;
+	// The niche's back wall closes every ray within 2 m.
+	EXPECT_TRUE(m.closedWay({5, 0}, M_PI / 2, fan, 2.0));
+	// The side corridor goes on: the rays along it meet nothing.
+	EXPECT_FALSE(m.closedWay({10, 0}, M_PI / 2, fan, 2.0));
+	// Along the corridor, the end wall is 10 m away.
+	EXPECT_FALSE(m.closedWay({10, 0}, 0, fan, 2.0));
+	// South, the wall 1 m away closes it.
+	EXPECT_TRUE(m.closedWay({10, 0}, -M_PI / 2, fan, 2.0));
+	// Unseen space does not close a way: nothing was seen beyond x = 20.
+	EXPECT_FALSE(m.closedWay({30, 0}, 0, fan, 2.0));
+	EXPECT_TRUE(m.isOccupied(5, 1.4));
+	EXPECT_FALSE(m.isOccupied(5, 0));
+}

@@ -57,6 +57,13 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	/** [m] confirmed when the robot has come this close (2.0), and has
 	 * seen it twice from within near_distance or goes away from it */
 	double confirm_distance = 2.0;
+	/** [m] an exit of a junction track is closed when, in the seen space
+	 * (setSeenSpace()), every ray within +-30 deg of it meets an occupied
+	 * cell within the track's clearance + this: a branch into an
+	 * obstacle's shadow or a niche, seen open from afar. A track left with
+	 * fewer than three open exits is no junction: not confirmed, and no
+	 * junction that a dead end would lie inside (1.0; 0: off) */
+	double closed_exit_reach = 1.0;
 	/** [m] views nearer than this give the position once there are two:
 	 * far views of a junction are biased by what is out of sight (2.5;
 	 * 0: off, confirmed on coming within confirm_distance) */
@@ -206,6 +213,11 @@ private:
 		bool deadEnd = false;          // a track of dead-end views
 		mrpt::math::TPoint2D nearSum;  // of the views within near_distance
 		uint32_t nearCount = 0;
+		// openExitsOf() cache: valid while the view count and the seen
+		// space are those it was computed with
+		mutable std::vector<double> openExits;
+		mutable uint32_t openExitsCount = 0;
+		mutable size_t openExitsSpace = 0;
 		/** Bearing of the exit with the most votes; exits not empty. */
 		double mostSeenExit() const
 		{
@@ -237,6 +249,9 @@ private:
 	 * open space, a door niche beside it. */
 	bool insideJunction(const TTrack& t) const;
 	std::vector<double> exitBearingsOf(const TTrack& t) const;
+	/** exitBearingsOf() without the exits the seen walls close
+	 * (closed_exit_reach). */
+	std::vector<double> openExitsOf(const TTrack& t) const;
 	laser::TMeetPointType classify(
 	    const std::vector<double>& exits, double arrivalHeading,
 	    double clearance) const;

@@ -84,6 +84,17 @@ public:
 	bool enclosedDeadEnd(
 	    const mrpt::math::TPoint2D& at, double clearance,
 	    double exitBearing) const;
+	/** Whether walls seen so far close the way from a junction at `at`
+	 * along `bearing`: every ray within +-halfFan of it (every 5 deg)
+	 * meets an occupied cell (isOccupied()) before `reach`. Unknown cells
+	 * do not close it: a way into unseen space is open. */
+	bool closedWay(
+	    const mrpt::math::TPoint2D& at, double bearing, double halfFan,
+	    double reach) const;
+	/** Whether the cell of (x, y) is occupied by the grid's evidence
+	 * (occupancy probability above 1 - free_probability): unlike isWall(),
+	 * a return of something that later moved away does not count. */
+	bool isOccupied(double x, double y) const;
 	/** Whether the cell of (x, y) was seen free and holds no return. */
 	bool isFree(double x, double y) const;
 	/** Marks the cell of (x, y) as holding a return (an obstacle seen by
