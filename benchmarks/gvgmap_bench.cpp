@@ -16,12 +16,18 @@
  * benchmarks. Every benchmark reports the time per scan (one scan per
  * iteration, in log order; items_per_second = scans per second):
  *  - BM_Ours_<log>: CScanProcessor::process + CGvgBuilder::processScan with
- *    the scan's real odometry increment;
+ *    the scan's real odometry increment, the builder given the seen space
+ *    it checks dead ends and junction exits against, as in gvgmap-build;
+ *    that grid's update (COpenSpaceMapper::insertScan) is mapping beside
+ *    the GVG, like ICP: paused out of the timing, as gvgmap-build's
+ *    report leaves it out, and timed alone by BM_SeenSpace;
  *  - BM_GridBaseline_<log>: computeLocalGridSkeleton() of the scan's valid
  *    returns (robot frame) around the sensor;
  *  - stages of BM_Ours: BM_Filter, BM_Segment, BM_WallTracker (predict +
  *    update), BM_Events (wall events + meet-point hypotheses), BM_LocalGvg,
- *    BM_GvgBuilder (processScan alone).
+ *    BM_GvgBuilder (processScan alone, with the seen space, whose update
+ *    is paused out: the time includes Google Benchmark's pause/resume
+ *    overhead), and BM_SeenSpace (that update alone).
  * The stateful benchmarks (Ours, GvgBuilder) and the baseline run whole
  * passes over the log (a fixed iteration count, at least 1000 scans), every
  * pass from a fresh processor and builder (the restart is not timed), so
@@ -53,6 +59,7 @@
 #include <benchmark/benchmark.h>
 #include <gvgmap/gvg/CGvgBuilder.h>
 #include <gvgmap/gvg/gridVoronoi.h>
+#include <gvgmap/gvg/openSpaces.h>
 #include <gvgmap/mapping/CScanProcessor.h>
 #include <gvgmap/obs/CInputReader.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -248,6 +255,7 @@ void BM_Ours(benchmark::State& state, const TLog* log)
 		return;
 	std::optional<mapping::CScanProcessor> proc;
 	std::optional<gvg::CGvgBuilder> builder;
+	std::optional<gvg::COpenSpaceMapper> seen;
 	mapping::TScanResult sr;
 	size_t i = 0;
 	// Time [us] and local GVG flag of every scan of the current pass, and
@@ -271,6 +279,8 @@ void BM_Ours(benchmark::State& state, const TLog* log)
 			passGvg.clear();
 			proc.emplace(scanOptions());
 			builder.emplace(builderOptions());
+			seen.emplace();
+			builder->setSeenSpace(&*seen);
 			i = 0;
 			state.ResumeTiming();
 		}
@@ -287,6 +297,12 @@ void BM_Ours(benchmark::State& state, const TLog* log)
 		builder->processScan(in);
 		benchmark::ClobberMemory();
 		const auto t1 = std::chrono::steady_clock::now();
+		// The seen-space grid is mapping beside the GVG, like ICP: not
+		// timed, as in gvgmap-build's report (its own benchmark,
+		// BM_SeenSpace).
+		state.PauseTiming();
+		seen->insertScan(*log->scans[i], log->odometry[i].asTPose());
+		state.ResumeTiming();
 		passTimes.push_back(
 		    std::chrono::duration<double, std::micro>(t1 - t0).count());
 		passGvg.push_back(sr.localGvgComputed);
@@ -430,11 +446,34 @@ void BM_LocalGvg(benchmark::State& state, const TLog* log)
 	finish(state);
 }
 
+void BM_SeenSpace(benchmark::State& state, const TLog* log)
+{
+	if (!usable(state, *log))
+		return;
+	std::optional<gvg::COpenSpaceMapper> seen;
+	size_t i = 0;
+	for (auto _ : state)
+	{
+		if (i == log->size() || !seen)
+		{
+			state.PauseTiming();
+			seen.emplace();
+			i = 0;
+			state.ResumeTiming();
+		}
+		seen->insertScan(*log->scans[i], log->odometry[i].asTPose());
+		benchmark::ClobberMemory();
+		i++;
+	}
+	finish(state);
+}
+
 void BM_GvgBuilder(benchmark::State& state, const TLog* log)
 {
 	if (!usable(state, *log))
 		return;
 	std::optional<gvg::CGvgBuilder> builder;
+	std::optional<gvg::COpenSpaceMapper> seen;
 	size_t i = 0;
 	for (auto _ : state)
 	{
@@ -442,6 +481,8 @@ void BM_GvgBuilder(benchmark::State& state, const TLog* log)
 		{
 			state.PauseTiming();
 			builder.emplace(builderOptions());
+			seen.emplace();
+			builder->setSeenSpace(&*seen);
 			i = 0;
 			state.ResumeTiming();
 		}
@@ -453,6 +494,9 @@ void BM_GvgBuilder(benchmark::State& state, const TLog* log)
 		in.truth = log->truth[i];
 		builder->processScan(in);
 		benchmark::ClobberMemory();
+		state.PauseTiming();
+		seen->insertScan(*log->scans[i], log->odometry[i].asTPose());
+		state.ResumeTiming();
 		i++;
 	}
 	finish(state);
@@ -610,6 +654,8 @@ void registerAll(const std::vector<TLog>& logs)
 			add(name, fn, log, false);
 	for (const auto& log : logs)
 		add("BM_GvgBuilder_", &BM_GvgBuilder, log, true);
+	for (const auto& log : logs)
+		add("BM_SeenSpace_", &BM_SeenSpace, log, true);
 }
 
 }  // namespace gvgmap::bench

@@ -447,12 +447,14 @@ std::vector<double> CGvgBuilder::openExitsOf(const TTrack& t) const
 	if (!m_seenSpace || m_opts.closed_exit_reach <= 0)
 		return exitBearingsOf(t);
 	// Called on every scan for every track near the robot: recomputed only
-	// after a new view or a new scan in the seen space.
-	if (t.openExitsCount == t.count &&
+	// when the seen space or the number of exits changed (a new view moves
+	// the bearings by a few degrees, within the +-30 deg fan).
+	auto exits = exitBearingsOf(t);
+	if (t.openExitsCount == exits.size() &&
 	    t.openExitsSpace == m_seenSpace->insertedScans())
 		return t.openExits;
 	const double clearance = t.clearanceSum / t.count;
-	t.openExits = exitBearingsOf(t);
+	t.openExits = exits;
 	t.openExits.erase(
 	    std::remove_if(
 	        t.openExits.begin(), t.openExits.end(),
@@ -463,7 +465,7 @@ std::vector<double> CGvgBuilder::openExitsOf(const TTrack& t) const
 		            clearance + m_opts.closed_exit_reach);
 	        }),
 	    t.openExits.end());
-	t.openExitsCount = t.count;
+	t.openExitsCount = exits.size();
 	t.openExitsSpace = m_seenSpace->insertedScans();
 	return t.openExits;
 }

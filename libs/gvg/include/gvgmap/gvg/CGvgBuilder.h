@@ -213,10 +213,10 @@ private:
 		bool deadEnd = false;          // a track of dead-end views
 		mrpt::math::TPoint2D nearSum;  // of the views within near_distance
 		uint32_t nearCount = 0;
-		// openExitsOf() cache: valid while the view count and the seen
-		// space are those it was computed with
+		// openExitsOf() cache: valid while the number of exits and the
+		// seen space are those it was computed with
 		mutable std::vector<double> openExits;
-		mutable uint32_t openExitsCount = 0;
+		mutable size_t openExitsCount = 0;
 		mutable size_t openExitsSpace = 0;
 		/** Bearing of the exit with the most votes; exits not empty. */
 		double mostSeenExit() const
