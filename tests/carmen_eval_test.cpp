@@ -76,9 +76,11 @@ void evaluate(const TCase& c)
 
 TEST(carmenEval, intelMeetPointsMatchReferenceJunctions)
 {
-	// measured: 0.77 / 0.67, median error 0.13 m (0.72 / 0.67 before
-	// junctions needed three exits the seen walls do not close)
-	evaluate({"intel-corrected.log.gz", 0.72, 0.65, 0.25});
+	// measured: 0.80 / 0.67, median error 0.14 m (0.77 / 0.67 before the
+	// reference counted the crossing at (5.7, 0.9), a 2x2 block of its
+	// skeleton; 0.72 / 0.67 before junctions needed three exits the seen
+	// walls do not close)
+	evaluate({"intel-corrected.log.gz", 0.75, 0.65, 0.25});
 }
 
 TEST(carmenEval, freiburg079MeetPointsMatchReferenceJunctions)

@@ -113,6 +113,10 @@ struct TLuts
 	uint8_t transitions[256];   //!< 0->1 transitions around the ring
 	uint8_t count[256];         //!< foreground neighbours
 	uint8_t simple[256];        //!< removable without changing 8-connectivity
+	/** Corner of a 2x2 block of foreground pixels: where two diagonal
+	 * lines cross, the thinned skeleton keeps such a block (no pixel of it
+	 * is simple), and each of its pixels has only two transitions. */
+	uint8_t inBlock[256];
 
 	TLuts()
 	{
@@ -128,6 +132,9 @@ struct TLuts
 			}
 			transitions[code] = static_cast<uint8_t>(t);
 			count[code] = static_cast<uint8_t>(n);
+			inBlock[code] =
+			    (bit(0) && bit(1) && bit(2)) || (bit(2) && bit(3) && bit(4)) ||
+			    (bit(4) && bit(5) && bit(6)) || (bit(6) && bit(7) && bit(0));
 			const int N = bit(0), E = bit(2), S = bit(4), W = bit(6);
 			const bool common = n >= 2 && n <= 6 && t == 1;
 			zhangSuen[0][code] = common && !(N && E && S) && !(E && S && W);
@@ -472,7 +479,9 @@ void findJunctions(
 	for (int i : pixels)
 	{
 		const uint8_t code = g.code(i);
-		if (L.transitions[code] >= 3)
+		// A 2x2 block is a junction candidate too: the branches leaving
+		// its cluster decide (degree >= 3 below).
+		if (L.transitions[code] >= 3 || L.inBlock[code])
 			junc.push_back(i);
 		else if (L.transitions[code] <= 1)
 		{

@@ -181,6 +181,31 @@ TEST(gridVoronoi, crossingHasOneDegree4Junction)
 	EXPECT_EQ(s.endpoints.size(), 4u);
 }
 
+TEST(gridVoronoi, diagonalCrossingHasOneDegree4Junction)
+{
+	// Two corridors 1.2 m wide along the diagonals of a 12 x 12 m square,
+	// crossing at (6, 6): the thinned skeleton keeps a 2x2 block there, no
+	// pixel of which has three transitions (CARMEN Intel has one, at (5.7,
+	// 0.9), which the reference missed until blocks were junctions too).
+	cv::Mat1b m = blankMask(12, 12);
+	for (int r = 0; r < m.rows; r++)
+		for (int c = 0; c < m.cols; c++)
+		{
+			const TPoint2D p = gridCellCentre(c, r, m.rows, kRes, {0, 0});
+			const double d1 = std::abs(p.y - p.x) / std::sqrt(2.0);
+			const double d2 = std::abs(p.y + p.x - 12) / std::sqrt(2.0);
+			if ((d1 < 0.6 || d2 < 0.6) && p.x > 1 && p.x < 11 && p.y > 1 &&
+			    p.y < 11)
+				m(r, c) = 255;
+		}
+	const TGridSkeleton s = skeletonOf(m);
+	ASSERT_EQ(s.junctions.size(), 1u);
+	EXPECT_EQ(s.junctions[0].degree, 4);
+	EXPECT_LT(
+	    std::hypot(s.junctions[0].pos.x - 6.0, s.junctions[0].pos.y - 6.0),
+	    0.2);
+}
+
 TEST(gridVoronoi, elbowHasNoJunction)
 {
 	cv::Mat1b m = blankMask(10, 10);
