@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 namespace gvgmap::gvg
 {
@@ -160,25 +161,26 @@ bool COpenSpaceMapper::seenFreeBand(
 	return true;
 }
 
-bool COpenSpaceMapper::isOccupied(double x, double y) const
+std::optional<float> COpenSpaceMapper::cellValue(double x, double y) const
 {
 	const int cx = m_grid.x2idx(static_cast<float>(x));
 	const int cy = m_grid.y2idx(static_cast<float>(y));
 	if (cx < 0 || cy < 0 || cx >= static_cast<int>(m_grid.getSizeX()) ||
 	    cy >= static_cast<int>(m_grid.getSizeY()))
-		return false;
-	return m_grid.getCell(cx, cy) < m_opts.free_probability;
+		return std::nullopt;
+	return m_grid.getCell(cx, cy);
+}
+
+bool COpenSpaceMapper::isOccupied(double x, double y) const
+{
+	const auto v = cellValue(x, y);
+	return v && *v < m_opts.free_probability;
 }
 
 bool COpenSpaceMapper::isFree(double x, double y) const
 {
-	const int cx = m_grid.x2idx(static_cast<float>(x));
-	const int cy = m_grid.y2idx(static_cast<float>(y));
-	if (cx < 0 || cy < 0 || cx >= static_cast<int>(m_grid.getSizeX()) ||
-	    cy >= static_cast<int>(m_grid.getSizeY()))
-		return false;
-	return m_grid.getCell(cx, cy) > 1.0 - m_opts.free_probability &&
-	       !isWall(x, y);
+	const auto v = cellValue(x, y);
+	return v && *v > 1.0 - m_opts.free_probability && !isWall(x, y);
 }
 
 namespace

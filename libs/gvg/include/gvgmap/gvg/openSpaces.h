@@ -103,6 +103,9 @@ public:
 
 private:
 	uint64_t wallKey(double x, double y) const;
+	/** The grid's value (free probability) of the cell of (x, y); none
+	 * outside the grid. */
+	std::optional<float> cellValue(double x, double y) const;
 	std::unordered_set<uint64_t> m_walls;
 	TOpenSpaceOptions m_opts;
 	mrpt::maps::COccupancyGridMap2D m_grid;
