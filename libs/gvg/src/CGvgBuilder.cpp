@@ -299,14 +299,18 @@ void CGvgBuilder::observe(const TBuilderInput& in)
 		// goes away without them (a junction of a wide hall).
 		const bool placed = m_opts.near_distance <= 0 || t.nearCount >= 2 ||
 		                    dist > t.minRobotDist + kLeavingMargin;
-		// A dead end only once the robot drove to it, and walls close it.
-		const bool reached =
-		    !t.deadEnd || (t.minRobotDist <= m_opts.dead_end_distance &&
-		                   enclosed(t) && !insideJunction(t));
+		// A dead end only once the robot drove to it, and walls close it; a
+		// junction only if the seen walls leave three ways out. Checked
+		// last: they query the seen space.
+		const auto shapeHolds = [&]
+		{
+			if (!t.deadEnd)
+				return !closedJunction(t);
+			return t.minRobotDist <= m_opts.dead_end_distance && enclosed(t) &&
+			       !insideJunction(t);
+		};
 		if (t.node < 0 && t.count >= m_opts.min_observations &&
-		    dist <= m_opts.confirm_distance && placed && reached &&
-		    (t.deadEnd || m_opts.closed_exit_reach <= 0 ||
-		     openExitsOf(t).size() >= 3))
+		    dist <= m_opts.confirm_distance && placed && shapeHolds())
 			confirm(t, in);
 		// Confirmed tracks stay while seen: later views of the same
 		// meet-point must not spawn a new one.
@@ -442,32 +446,21 @@ void CGvgBuilder::markExit(TMeetPoint& n, double bearing, int32_t edge)
 		n.exits[best].edge = edge;
 }
 
-std::vector<double> CGvgBuilder::openExitsOf(const TTrack& t) const
+bool CGvgBuilder::closedJunction(const TTrack& t) const
 {
 	if (!m_seenSpace || m_opts.closed_exit_reach <= 0)
-		return exitBearingsOf(t);
-	// Called on every scan for every track near the robot: recomputed only
-	// when the seen space or the number of exits changed (a new view moves
-	// the bearings by a few degrees, within the +-30 deg fan).
+		return false;
 	auto exits = exitBearingsOf(t);
-	if (t.openExitsCount == exits.size() &&
-	    t.openExitsSpace == m_seenSpace->insertedScans())
-		return t.openExits;
-	const double clearance = t.clearanceSum / t.count;
-	t.openExits = exits;
-	t.openExits.erase(
+	const double reach = t.clearanceSum / t.count + m_opts.closed_exit_reach;
+	exits.erase(
 	    std::remove_if(
-	        t.openExits.begin(), t.openExits.end(),
-	        [&](double b)
-	        {
+	        exits.begin(), exits.end(),
+	        [&](double b) {
 		        return m_seenSpace->closedWay(
-		            t.position(), b, 30 * kDeg,
-		            clearance + m_opts.closed_exit_reach);
+		            t.position(), b, 30 * kDeg, reach);
 	        }),
-	    t.openExits.end());
-	t.openExitsCount = exits.size();
-	t.openExitsSpace = m_seenSpace->insertedScans();
-	return t.openExits;
+	    exits.end());
+	return exits.size() < 3;
 }
 
 bool CGvgBuilder::enclosed(const TTrack& t) const
@@ -488,7 +481,7 @@ bool CGvgBuilder::insideJunction(const TTrack& t) const
 	for (const auto& o : m_tracks)
 		if (!o.deadEnd && o.count >= m_opts.min_observations &&
 		    (o.position() - p).norm() < o.clearanceSum / o.count &&
-		    (m_opts.closed_exit_reach <= 0 || openExitsOf(o).size() >= 3))
+		    !closedJunction(o))
 			return true;
 	return false;
 }

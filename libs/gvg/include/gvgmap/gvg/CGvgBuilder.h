@@ -213,11 +213,6 @@ private:
 		bool deadEnd = false;          // a track of dead-end views
 		mrpt::math::TPoint2D nearSum;  // of the views within near_distance
 		uint32_t nearCount = 0;
-		// openExitsOf() cache: valid while the number of exits and the
-		// seen space are those it was computed with
-		mutable std::vector<double> openExits;
-		mutable size_t openExitsCount = 0;
-		mutable size_t openExitsSpace = 0;
 		/** Bearing of the exit with the most votes; exits not empty. */
 		double mostSeenExit() const
 		{
@@ -249,9 +244,9 @@ private:
 	 * open space, a door niche beside it. */
 	bool insideJunction(const TTrack& t) const;
 	std::vector<double> exitBearingsOf(const TTrack& t) const;
-	/** exitBearingsOf() without the exits the seen walls close
-	 * (closed_exit_reach). */
-	std::vector<double> openExitsOf(const TTrack& t) const;
+	/** Whether fewer than three of the track's exits are left open by the
+	 * seen walls (closed_exit_reach; false without a seen space). */
+	bool closedJunction(const TTrack& t) const;
 	laser::TMeetPointType classify(
 	    const std::vector<double>& exits, double arrivalHeading,
 	    double clearance) const;
