@@ -76,19 +76,21 @@ void evaluate(const TCase& c)
 
 TEST(carmenEval, intelMeetPointsMatchReferenceJunctions)
 {
-	// measured: 0.80 / 0.67, median error 0.14 m (0.77 / 0.67 before the
-	// reference counted the crossing at (5.7, 0.9), a 2x2 block of its
-	// skeleton; 0.72 / 0.67 before junctions needed three exits the seen
+	// measured: 0.875 / 0.67, median error 0.14 m (0.80 / 0.67 before the
+	// exits the whole log closes were dropped at the end; 0.77 / 0.67
+	// before the reference counted the crossing at (5.7, 0.9), a 2x2 block of
+	// its skeleton; 0.72 / 0.67 before junctions needed three exits the seen
 	// walls do not close)
-	evaluate({"intel-corrected.log.gz", 0.75, 0.65, 0.25});
+	evaluate({"intel-corrected.log.gz", 0.85, 0.65, 0.25});
 }
 
 TEST(carmenEval, freiburg079MeetPointsMatchReferenceJunctions)
 {
-	// measured: 0.76 / 0.73, median error 0.32 m (0.72 / 0.80 before
+	// measured: 0.82 / 0.70, median error 0.31 m (0.76 / 0.73 before the
+	// exits the whole log closes were dropped at the end; 0.72 / 0.80 before
 	// junctions needed three exits the seen walls do not close: four true
 	// ones, whose way bends behind a room's wall or furniture, are lost;
 	// 0.68 / 0.80 with the wider re-visit gate, 0.64 / 0.70 before the
 	// offset-door pairs were split)
-	evaluate({"freiburg-079-corrected.log.gz", 0.72, 0.7, 0.45});
+	evaluate({"freiburg-079-corrected.log.gz", 0.8, 0.68, 0.45});
 }

@@ -71,7 +71,8 @@ void TGvgBuilderOptions::saveToConfigFile(
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    closed_exit_reach,
 	    "[m] an exit every ray of which (+-30 deg) meets seen walls within "
-	    "the clearance + this is closed; a junction needs 3 open exits (0: "
+	    "the clearance + this is closed; a junction needs 3 open exits, and "
+	    "at the end of the log closed exits no edge took are dropped (0: "
 	    "off)");
 	MRPT_SAVE_CONFIG_VAR_COMMENT(
 	    near_distance, "[m] views this near give the position (two or more)");
@@ -134,6 +135,8 @@ constexpr double kLeavingMargin = 0.2;
 // [m] Voronoi vertices this near the robot are kept for finish(): nearer
 // views are more accurate (the explorer's range)
 constexpr double kSightingRange = 2.5;
+// Half the fan of rays that must all meet a wall for an exit to be closed.
+constexpr double kClosedExitHalfFan = 30 * kDeg;
 }  // namespace
 
 void CGvgBuilder::breakPath()
@@ -196,15 +199,41 @@ void CGvgBuilder::finish()
 	// No seen-space grid here to tell a bend's branch from a pocket.
 	p.restoreBends = false;
 	addSeenJunctions(
-	    m_graph, m_sightings, p, {}, {},
-	    [this](TMeetPoint& n)
-	    {
-		    std::vector<double> bearings;
-		    for (const auto& e : n.exits)
-			    bearings.push_back(e.bearing);
-		    n.degree = static_cast<uint32_t>(n.exits.size());
-		    n.type = classify(bearings, n.pose.phi, n.clearance);
-	    });
+	    m_graph, m_sightings, p, {}, {}, [this](TMeetPoint& n) { retype(n); });
+	dropClosedExits();
+}
+
+void CGvgBuilder::retype(TMeetPoint& n) const
+{
+	std::vector<double> bearings;
+	for (const auto& e : n.exits)
+		bearings.push_back(e.bearing);
+	n.degree = static_cast<uint32_t>(n.exits.size());
+	n.type = classify(bearings, n.pose.phi, n.clearance);
+}
+
+void CGvgBuilder::dropClosedExits()
+{
+	if (!m_seenSpace || m_opts.closed_exit_reach <= 0)
+		return;
+	for (auto& n : m_graph.nodes)
+	{
+		if (n.exits.size() < 3)
+			continue;
+		const double reach = n.clearance + m_opts.closed_exit_reach;
+		const auto closed = [&](const TExit& e)
+		{
+			return !e.explored && e.edge < 0 &&
+			       m_seenSpace->closedWay(
+			           {n.pose.x, n.pose.y}, e.bearing, kClosedExitHalfFan,
+			           reach);
+		};
+		const auto end = std::remove_if(n.exits.begin(), n.exits.end(), closed);
+		if (end == n.exits.end())
+			continue;
+		n.exits.erase(end, n.exits.end());
+		retype(n);
+	}
 }
 
 void CGvgBuilder::observeMeetPoint(
@@ -457,7 +486,7 @@ bool CGvgBuilder::closedJunction(const TTrack& t) const
 	        exits.begin(), exits.end(),
 	        [&](double b) {
 		        return m_seenSpace->closedWay(
-		            t.position(), b, 30 * kDeg, reach);
+		            t.position(), b, kClosedExitHalfFan, reach);
 	        }),
 	    exits.end());
 	return exits.size() < 3;

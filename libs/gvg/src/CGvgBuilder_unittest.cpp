@@ -230,6 +230,46 @@ TEST(CGvgBuilder, aBranchIntoAColumnsShadowIsNoJunction)
 	    junctionsNearTheColumn(driveWorld(w, wps, 0, 1e9, off, &seen2)), 1);
 }
 
+TEST(CGvgBuilder, finishDropsJunctionExitsTheWholeLogCloses)
+{
+	// A corridor 2 m wide along x, driven from the west past a way north
+	// at x = 10-11.4 without taking it. The junction there is confirmed on
+	// the way. Later views from inside the way (inserted into the seen
+	// space before finish()) show a niche 1 m deep, or a side corridor.
+	const auto junctionsAfterFinish = [](double depth, int& before)
+	{
+		const double x0 = 10, x1 = 11.4, y1 = 1 + depth;
+		const std::vector<test::TWall> w = {
+		    {{0, -1}, {24, -1}},  {{0, 1}, {x0, 1}},   {{x0, 1}, {x0, y1}},
+		    {{x0, y1}, {x1, y1}}, {{x1, y1}, {x1, 1}}, {{x1, 1}, {24, 1}},
+		    {{0, -1}, {0, 1}},    {{24, -1}, {24, 1}}};
+		const auto junctions = [](const gvg::CGvgBuilder& b)
+		{
+			int n = 0;
+			for (const auto& m : b.graph().nodes)
+				n += m.degree >= 3 &&
+				     std::hypot(m.truthPose.x - 10.7, m.truthPose.y) < 1.0;
+			return n;
+		};
+		gvg::COpenSpaceMapper seen;
+		auto b = driveWorld(w, {{1.5, 0}, {22, 0}}, 0, 1e9, {}, &seen);
+		before = junctions(b);
+		for (double yaw : {-M_PI / 2, 0.0, M_PI / 2, M_PI})
+			for (int k = 0; k < 3; k++)  // a few views, as a robot stopping
+				seen.insertScan(
+				    test::castScan(
+				        test::wallsInRobotFrame(w, TPose2D(10.7, 1.5, yaw))),
+				    TPose2D(10.7 + 0.01 * k, 1.5, yaw));
+		b.finish();
+		return junctions(b);
+	};
+	int before = 0;
+	EXPECT_EQ(junctionsAfterFinish(1.0, before), 0);  // the niche: a bend
+	EXPECT_EQ(before, 1);
+	EXPECT_EQ(junctionsAfterFinish(6.0, before), 1);  // a side corridor
+	EXPECT_EQ(before, 1);
+}
+
 TEST(CGvgBuilder, odometryJumpBreaksThePath)
 {
 	// The drive of ladderLoopClosesAtTheStartJunction up to the second

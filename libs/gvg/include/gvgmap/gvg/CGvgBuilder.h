@@ -62,7 +62,9 @@ struct TGvgBuilderOptions : public mrpt::config::CLoadableOptions
 	 * cell within the track's clearance + this: a branch into an
 	 * obstacle's shadow or a niche, seen open from afar. A track left with
 	 * fewer than three open exits is no junction: not confirmed, and no
-	 * junction that a dead end would lie inside (1.0; 0: off) */
+	 * junction that a dead end would lie inside. At the end of the log
+	 * (finish()) a junction's exits that no edge left by and that the walls
+	 * of the whole log close are dropped (1.0; 0: off) */
 	double closed_exit_reach = 1.0;
 	/** [m] views nearer than this give the position once there are two:
 	 * far views of a junction are biased by what is out of sight (2.5;
@@ -172,7 +174,9 @@ public:
 
 	void processScan(const TBuilderInput& in);
 	/** At the end of the log: the junctions seen beside recorded ones but
-	 * never recorded become nodes (see seen_junction_views). */
+	 * never recorded become nodes (see seen_junction_views), and the
+	 * junctions' unexplored exits the seen walls close are dropped (see
+	 * closed_exit_reach). */
 	void finish();
 	/** Breaks the path (odometry jump, gap in the log): no edge across. */
 	void breakPath();
@@ -247,6 +251,13 @@ private:
 	/** Whether fewer than three of the track's exits are left open by the
 	 * seen walls (closed_exit_reach; false without a seen space). */
 	bool closedJunction(const TTrack& t) const;
+	/** finish(): drops the exits of junction nodes that the robot never
+	 * drove through and that the walls seen in the whole log close (a
+	 * niche or a shadow confirmed from a partial view); a node left with
+	 * two exits is a bend, with one a dead end. */
+	void dropClosedExits();
+	/** Sets a node's degree and type from its exits. */
+	void retype(TMeetPoint& n) const;
 	laser::TMeetPointType classify(
 	    const std::vector<double>& exits, double arrivalHeading,
 	    double clearance) const;
