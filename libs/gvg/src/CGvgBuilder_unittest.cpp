@@ -77,6 +77,15 @@ const gvg::TMeetPoint* nodeNear(
 			return &n;
 	return nullptr;
 }
+/** Junction nodes (degree >= 3) whose true place is within r of (x, y). */
+int junctionsNear(const gvg::CGvgBuilder& b, double x, double y, double r)
+{
+	int n = 0;
+	for (const auto& m : b.graph().nodes)
+		n += m.degree >= 3 &&
+		     std::hypot(m.truthPose.x - x, m.truthPose.y - y) < r;
+	return n;
+}
 }  // namespace
 
 TEST(CGvgBuilder, ladderLoopClosesAtTheStartJunction)
@@ -211,14 +220,8 @@ TEST(CGvgBuilder, aBranchIntoAColumnsShadowIsNoJunction)
 		     {5 + 0.2 * std::cos(a1), 1.1 + 0.2 * std::sin(a1)}});
 	}
 	const std::vector<TPoint2D> wps = {{10, 0}, {1.5, 0}};
-	const auto junctionsNearTheColumn = [&](const gvg::CGvgBuilder& b)
-	{
-		int n = 0;
-		for (const auto& m : b.graph().nodes)
-			n += m.degree >= 3 &&
-			     std::hypot(m.truthPose.x - 5, m.truthPose.y) < 2.0;
-		return n;
-	};
+	const auto junctionsNearTheColumn = [](const gvg::CGvgBuilder& b)
+	{ return junctionsNear(b, 5, 0, 2.0); };
 	gvg::COpenSpaceMapper seen;
 	const auto b = driveWorld(w, wps, 0, 1e9, {}, &seen);
 	EXPECT_EQ(junctionsNearTheColumn(b), 0);
@@ -243,17 +246,9 @@ TEST(CGvgBuilder, finishDropsJunctionExitsTheWholeLogCloses)
 		    {{0, -1}, {24, -1}},  {{0, 1}, {x0, 1}},   {{x0, 1}, {x0, y1}},
 		    {{x0, y1}, {x1, y1}}, {{x1, y1}, {x1, 1}}, {{x1, 1}, {24, 1}},
 		    {{0, -1}, {0, 1}},    {{24, -1}, {24, 1}}};
-		const auto junctions = [](const gvg::CGvgBuilder& b)
-		{
-			int n = 0;
-			for (const auto& m : b.graph().nodes)
-				n += m.degree >= 3 &&
-				     std::hypot(m.truthPose.x - 10.7, m.truthPose.y) < 1.0;
-			return n;
-		};
 		gvg::COpenSpaceMapper seen;
 		auto b = driveWorld(w, {{1.5, 0}, {22, 0}}, 0, 1e9, {}, &seen);
-		before = junctions(b);
+		before = junctionsNear(b, 10.7, 0, 1.0);
 		for (double yaw : {-M_PI / 2, 0.0, M_PI / 2, M_PI})
 			for (int k = 0; k < 3; k++)  // a few views, as a robot stopping
 				seen.insertScan(
@@ -261,7 +256,7 @@ TEST(CGvgBuilder, finishDropsJunctionExitsTheWholeLogCloses)
 				        test::wallsInRobotFrame(w, TPose2D(10.7, 1.5, yaw))),
 				    TPose2D(10.7 + 0.01 * k, 1.5, yaw));
 		b.finish();
-		return junctions(b);
+		return junctionsNear(b, 10.7, 0, 1.0);
 	};
 	int before = 0;
 	EXPECT_EQ(junctionsAfterFinish(1.0, before), 0);  // the niche: a bend
