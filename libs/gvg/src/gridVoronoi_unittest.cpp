@@ -91,6 +91,11 @@ std::vector<TPoint2D> simulateScan(
 	return pts;
 }
 
+/** Distance [m] from junction j to (x, y). */
+double distanceTo(const TGridJunction& j, double x, double y)
+{
+	return std::hypot(j.pos.x - x, j.pos.y - y);
+}
 }  // namespace
 
 TEST(gridVoronoi, frameOfPixels)
@@ -162,7 +167,7 @@ TEST(gridVoronoi, teeHasOneDegree3Junction)
 	const TGridJunction& j = s.junctions[0];
 	EXPECT_EQ(j.degree, 3);
 	// Voronoi vertex: equidistant to the top wall and both stem corners.
-	EXPECT_LT(std::hypot(j.pos.x - 7.0, j.pos.y - 5.75), 0.3);
+	EXPECT_LT(distanceTo(j, 7.0, 5.75), 0.3);
 	EXPECT_NEAR(j.clearance_m, 1.2, 0.15);
 	EXPECT_EQ(s.endpoints.size(), 3u);
 }
@@ -175,9 +180,7 @@ TEST(gridVoronoi, crossingHasOneDegree4Junction)
 	const TGridSkeleton s = skeletonOf(m);
 	ASSERT_EQ(s.junctions.size(), 1u);
 	EXPECT_EQ(s.junctions[0].degree, 4);
-	EXPECT_LT(
-	    std::hypot(s.junctions[0].pos.x - 7.0, s.junctions[0].pos.y - 6.0),
-	    0.3);
+	EXPECT_LT(distanceTo(s.junctions[0], 7.0, 6.0), 0.3);
 	EXPECT_EQ(s.endpoints.size(), 4u);
 }
 
@@ -201,9 +204,7 @@ TEST(gridVoronoi, diagonalCrossingHasOneDegree4Junction)
 	const TGridSkeleton s = skeletonOf(m);
 	ASSERT_EQ(s.junctions.size(), 1u);
 	EXPECT_EQ(s.junctions[0].degree, 4);
-	EXPECT_LT(
-	    std::hypot(s.junctions[0].pos.x - 6.0, s.junctions[0].pos.y - 6.0),
-	    0.2);
+	EXPECT_LT(distanceTo(s.junctions[0], 6.0, 6.0), 0.2);
 }
 
 TEST(gridVoronoi, elbowHasNoJunction)
@@ -226,9 +227,7 @@ TEST(gridVoronoi, roomThroughDoorGivesJunctionAtTheDoor)
 	ASSERT_EQ(s.junctions.size(), 1u);
 	EXPECT_EQ(s.junctions[0].degree, 3);
 	// Voronoi vertex: equidistant to the far wall (y = 1) and the jambs.
-	EXPECT_LT(
-	    std::hypot(s.junctions[0].pos.x - 7.0, s.junctions[0].pos.y - 2.06),
-	    0.3);
+	EXPECT_LT(distanceTo(s.junctions[0], 7.0, 2.06), 0.3);
 	// The branch into the room is kept (its leaf clearance is ~1.5 m).
 	bool leafInRoom = false;
 	for (const auto& e : s.endpoints)
@@ -247,9 +246,7 @@ TEST(gridVoronoi, alcoveSpurIsPruned)
 	const TGridSkeleton s = skeletonOf(m);
 	ASSERT_EQ(s.junctions.size(), 1u);
 	EXPECT_EQ(s.junctions[0].degree, 3);
-	EXPECT_LT(
-	    std::hypot(s.junctions[0].pos.x - 7.0, s.junctions[0].pos.y - 5.75),
-	    0.3);
+	EXPECT_LT(distanceTo(s.junctions[0], 7.0, 5.75), 0.3);
 }
 
 TEST(gridVoronoi, withoutPruningTheAlcoveMakesJunctions)
@@ -276,9 +273,7 @@ TEST(gridVoronoi, refinedJunctionsReachTheVoronoiVertex)
 	carve(tee, 6, 1, 8, 5.5);
 	TGridSkeleton s = skeletonOf(tee, o);
 	ASSERT_EQ(s.junctions.size(), 1u);
-	EXPECT_LT(
-	    std::hypot(s.junctions[0].pos.x - 7, s.junctions[0].pos.y - 5.75),
-	    0.08);
+	EXPECT_LT(distanceTo(s.junctions[0], 7, 5.75), 0.08);
 	EXPECT_NEAR(s.junctions[0].clearance_m, 1.25, 0.05);
 	EXPECT_EQ(s.junctions[0].degree, 3);
 	// Door: vertex (7, 2.0625), clearance 1.0625.
@@ -288,9 +283,7 @@ TEST(gridVoronoi, refinedJunctionsReachTheVoronoiVertex)
 	carve(door, 6.5, 2.9, 7.5, 3.3);
 	s = skeletonOf(door, o);
 	ASSERT_EQ(s.junctions.size(), 1u);
-	EXPECT_LT(
-	    std::hypot(s.junctions[0].pos.x - 7, s.junctions[0].pos.y - 2.0625),
-	    0.08);
+	EXPECT_LT(distanceTo(s.junctions[0], 7, 2.0625), 0.08);
 	EXPECT_NEAR(s.junctions[0].clearance_m, 1.06, 0.05);
 	// +: vertex (7, 6), clearance sqrt(2).
 	cv::Mat1b cross = blankMask(14, 12);
@@ -298,8 +291,7 @@ TEST(gridVoronoi, refinedJunctionsReachTheVoronoiVertex)
 	carve(cross, 6, 0.5, 8, 11.5);
 	s = skeletonOf(cross, o);
 	ASSERT_EQ(s.junctions.size(), 1u);
-	EXPECT_LT(
-	    std::hypot(s.junctions[0].pos.x - 7, s.junctions[0].pos.y - 6), 0.08);
+	EXPECT_LT(distanceTo(s.junctions[0], 7, 6), 0.08);
 	EXPECT_NEAR(s.junctions[0].clearance_m, M_SQRT2, 0.05);
 }
 
