@@ -184,6 +184,41 @@ TEST(GvgmapBuildBadInput, cutGzipStreamIsPartial)
 	expectPartialRun(run, input, out, index, senaFramesIn(index));
 }
 
+TEST(GvgmapBuildBadInput, corruptContainerSizeIsPartialWithinTheMemoryBudget)
+{
+	// A flipped byte in the action count of a CActionCollection: MRPT then
+	// allocates ~10^9 actions one by one (21 GB of 512-byte blocks before it
+	// reaches the end of the file). Under the apps' memory budget (300 MB
+	// here, half the RAM by default) that fails at once with bad_alloc.
+	SKIP_WITHOUT_SENA();
+	const auto& s = senaBytes();
+	const size_t k = 101, from = s.ends[k - 1];  // odd objects are actions
+	const std::string header =
+	    "\x91"
+	    "CActionCollection";
+	auto bytes = s.bytes;
+	ASSERT_EQ(
+	    std::string(bytes.begin() + from, bytes.begin() + from + header.size()),
+	    header);
+	const size_t count = from + header.size() + 1;  // after the version byte
+	ASSERT_EQ(bytes[count], 1) << "SENA's actions hold one movement each";
+	bytes[count + 3] = 0x3f;  // 1 -> 1056964609 actions
+	const std::string dir = freshDir("bad_input_container_size");
+	const std::string input = dir + "/sena-count.rawlog";
+	writeBytes(input, bytes.data(), bytes.size(), false);
+	const std::string out = dir + "/out";
+	expectAppIsCurrent();
+	std::string cmd = "env GVGMAP_MEMORY_LIMIT_MB=300 " + shellQuote(appPath());
+	for (const std::string& a :
+	     {"--input", input.c_str(), "--out", out.c_str(), "--quiet"})
+		cmd += " " + shellQuote(a);
+	const auto run = runShell(cmd, dir);
+	expectPartialRun(run, input, out, k, senaFramesIn(k));
+	EXPECT_TRUE(contains(
+	    run.err, "out of memory while reading it (a corrupt size field?)"))
+	    << run.err;
+}
+
 namespace
 {
 /** SENA with 512 noise bytes from the start of object #k (a sensory
@@ -326,6 +361,55 @@ TEST(GvgmapBuildBadInput, unknownClassStopsThePartialMap)
 	expectPartialRun(run, input, out, 20, 10);
 	EXPECT_TRUE(contains(run.err, "CObservationNobodyKnows")) << run.err;
 	EXPECT_TRUE(contains(run.err, "not registered")) << run.err;
+}
+
+TEST(GvgmapBuildBadInput, impossibleRangesHeadersAndOdometryAreWarnedAbout)
+{
+	// What flipped bytes in a rawlog give: ranges of 1e30 and -4.6e20 marked
+	// valid (MRPT 2.5.8's occupancy grid aborts in resizeGrid on them), a
+	// NaN maxRange, an odometry pose of 1e30 m.
+	registerClasses();
+	const std::string dir = freshDir("bad_input_impossible_values");
+	const std::string input = dir + "/impossible.rawlog";
+	constexpr size_t kRanges = 0, kHeader = 9, kOdometry = 12, kN = 30;
+	writeCorridorRawlog(
+	    input, kN,
+	    [&](size_t i, mrpt::obs::CObservationOdometry& odo,
+	        CObservation2DRangeScan& scan)
+	    {
+		    if (i == kRanges)
+		    {
+			    scan.setScanRange(10, 1e30f);
+			    scan.setScanRange(20, -4.6e20f);
+			    scan.setScanRange(30, 1e36f);
+		    }
+		    if (i == kHeader)
+			    scan.maxRange = std::numeric_limits<float>::quiet_NaN();
+		    if (i == kOdometry)
+			    odo.odometry.x(1e30);
+	    });
+	const std::string out = dir + "/out";
+	const auto run = buildMap(input, out);
+	EXPECT_EQ(run.signal, 0) << "crashed";
+	ASSERT_EQ(run.exitCode, 0) << run.err;
+	EXPECT_EQ(run.err, "");
+
+	const std::string report = reportOf(out);
+	ASSERT_TRUE(jsonLooksComplete(report)) << report;
+	EXPECT_EQ(jsonBool(report, "partial"), false);
+	EXPECT_EQ(jsonNumber(report, "scans"), double(kN - 1));
+	const auto scanAt = [&](size_t pair)
+	{ return input + ": object #" + std::to_string(2 * pair + 1) + ": "; };
+	const std::vector<std::string> expected = {
+	    scanAt(kRanges) + "3 ranges negative or beyond maxRange: ignored",
+	    scanAt(kHeader) + "impossible maxRange nan m: scan skipped",
+	    input + ": object #" + std::to_string(2 * kOdometry) +
+	        ": impossible odometry (not finite or beyond 100 km) ignored"};
+	EXPECT_EQ(warningsOf(report), expected);
+	// The odometry of 1e30 m left no trace: the map stays in the corridor.
+	const std::string json = readText(out + "/map.json");
+	EXPECT_FALSE(contains(json, "e+30")) << "a pose of 1e30 m in map.json";
+	EXPECT_EQ(scansIn(out + "/annotated.rawlog"), kN);
 }
 
 TEST(GvgmapBuildBadInput, oddScansAndOdometryAreWarnedAbout)
@@ -553,6 +637,27 @@ TEST(GvgmapBuildBadInput, truncatedGzippedCarmenLogIsPartialAtALine)
 	for (const auto& name : outputNames())
 		EXPECT_TRUE(fs::exists(out + "/" + name)) << name;
 	EXPECT_EQ(scansIn(out + "/annotated.rawlog"), line - 2);
+
+	// gvgmap-eval scores against the reference the cut log still gives,
+	// says so (exit 2, "partial" in its JSON) with the same one-line error.
+	const std::string eval =
+	    std::string(GVGMAP_BINARY_DIR) + "/bin/gvgmap-eval";
+	const std::string json = dir + "/eval.json";
+	const auto ev = runShell(
+	    shellQuote(eval) + " --map " + shellQuote(out + "/map.gvgmap") +
+	        " --reference-log " + shellQuote(input) + " --json " +
+	        shellQuote(json),
+	    dir);
+	EXPECT_EQ(ev.exitCode, 2) << ev.err;
+	EXPECT_EQ(
+	    splitLines(ev.err),
+	    std::vector<std::string>{
+	        "gvgmap-eval: " + *jsonString(report, "error") +
+	        " (scored against the reference read before it)"});
+	const std::string metrics = readText(json);
+	EXPECT_EQ(jsonBool(metrics, "partial"), true);
+	EXPECT_EQ(jsonString(metrics, "error"), jsonString(report, "error"));
+	EXPECT_EQ(jsonNumber(metrics, "scans"), double(line - 2));
 }
 
 TEST(GvgmapBuildBadInput, missingInputFileExitsOne)

@@ -5,6 +5,7 @@
 
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/core/exceptions.h>
+#include "../common/memoryLimit.h"
 #include "../common/parseCommandLine.h"
 #include "../common/writeConfigFile.h"
 
@@ -14,6 +15,7 @@
 
 int main(int argc, char** argv)
 {
+	gvgmap::apps::applyMemoryBudget();  // a corrupt file: an error, not OOM
 	TCLAP::CmdLine cmd(
 	    "gvgmap-build: GVG map from a rawlog or CARMEN log", ' ', "0.1");
 	TCLAP::ValueArg<std::string> argIn(

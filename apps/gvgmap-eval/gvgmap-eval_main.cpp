@@ -9,6 +9,7 @@
 #include <gvgmap/topo/textIo.h>
 #include <mrpt/3rdparty/tclap/CmdLine.h>
 
+#include "../common/memoryLimit.h"
 #include "../common/parseCommandLine.h"
 
 #include <iostream>
@@ -16,6 +17,7 @@
 
 int main(int argc, char** argv)
 {
+	gvgmap::apps::applyMemoryBudget();  // a corrupt file: an error, not OOM
 	TCLAP::CmdLine cmd(
 	    "gvgmap-eval: meet-point precision/recall of a map", ' ', "0.1");
 	TCLAP::ValueArg<std::string> argMap(
@@ -62,6 +64,7 @@ int main(int argc, char** argv)
 		gvgmap::topo::TMapRenderData r;
 		r.graph = graph;
 		std::string json;
+		std::string partialError;  // a damaged reference log
 		if (argGt.isSet())
 		{
 			gvgmap::sim::TTruthScene scene;
@@ -91,6 +94,8 @@ int main(int argc, char** argv)
 			const auto ev = gvgmap::mapping::evaluateAgainstLog(
 			    graph, argLog.getValue(), o);
 			json = gvgmap::mapping::evalToJson(ev, o);
+			if (ev.partial)
+				partialError = ev.error;
 			r.truthTrajectory = ev.path;
 			r.referenceJunctions = ev.reference;
 			r.scanPoints = ev.freeBorder;  // the reference grid's walls
@@ -102,6 +107,12 @@ int main(int argc, char** argv)
 			    argJson.getValue(), [&](std::ostream& s) { s << json; });
 		if (argPng.isSet())
 			gvgmap::topo::writeMapPng(r, argPng.getValue());
+		if (!partialError.empty())
+		{
+			std::cerr << "gvgmap-eval: " << partialError
+			          << " (scored against the reference read before it)\n";
+			return 2;
+		}
 		return 0;
 	}
 	catch (const std::exception& e)

@@ -1,3 +1,4 @@
+#include <gvgmap/laser/scanRepair.h>
 #include <gvgmap/mapping/CMapBuilderApp.h>
 #include <gvgmap/obs/CObservationGvgMeetPoint.h>
 #include <gvgmap/obs/CObservationGvgScanFeatures.h>
@@ -212,7 +213,19 @@ TMapBuildResult CMapBuilderApp::run(
 		res.objects++;
 		if (rawlogOut)
 			rawlogOut->item(it);
-		obs::accumulateOdometry(it, odo);
+		const std::string where =
+		    input + ": " +
+		    (it.lineNumber ? "line " + std::to_string(it.lineNumber)
+		                   : "object #" + std::to_string(it.objectIndex));
+		if (!obs::accumulateOdometry(it, odo))
+			warn(
+			    where +
+			    ": impossible odometry (not finite or beyond 100 km) ignored");
+		if (it.hasTruth && !obs::isPossiblePose(it.truth))
+		{
+			warn(where + ": impossible true pose ignored");
+			it.hasTruth = false;
+		}
 		auto scan =
 		    std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(
 		        it.obs);
@@ -225,10 +238,16 @@ TMapBuildResult CMapBuilderApp::run(
 			otherLabels.insert(scan->sensorLabel);
 			continue;
 		}
-		const std::string where =
-		    input + ": " +
-		    (it.lineNumber ? "line " + std::to_string(it.lineNumber)
-		                   : "object #" + std::to_string(it.objectIndex));
+		const auto repair = laser::repairScan(*scan);
+		if (!repair.unusable.empty())
+		{
+			warn(where + ": " + repair.unusable + ": scan skipped");
+			continue;
+		}
+		if (repair.impossibleRanges > 0)
+			warn(
+			    where + ": " + std::to_string(repair.impossibleRanges) +
+			    " ranges negative or beyond maxRange: ignored");
 		if (haveScan && scan->timestamp < lastStamp)
 			warn(where + ": timestamp goes backwards");
 		lastStamp = scan->timestamp;

@@ -1,3 +1,4 @@
+#include <gvgmap/laser/scanRepair.h>
 #include <gvgmap/mapping/referenceEval.h>
 #include <gvgmap/obs/readers.h>
 #include <gvgmap/topo/textIo.h>
@@ -27,6 +28,12 @@ TReferenceEval evaluateAgainstLog(
 			label = s->sensorLabel;
 		if (s->sensorLabel != label)
 			continue;
+		if (!obs::isPossiblePose(it.truth) ||
+		    !laser::repairScan(*s).unusable.empty())
+		{
+			ev.skippedScans++;
+			continue;
+		}
 		gvg::TPosedScan ps;
 		ps.robotPose = it.truth;
 		const size_t n = s->getScanSize();
@@ -48,9 +55,12 @@ TReferenceEval evaluateAgainstLog(
 		scans.push_back(std::move(ps));
 		ev.path.push_back(it.truth);
 	}
+	ev.partial = reader->partial();
+	ev.error = topo::printable(reader->error());  // garbage class names
 	if (scans.empty())
 		throw std::runtime_error(
-		    logPath + ": no scan with a known (true) pose");
+		    ev.partial ? ev.error
+		               : logPath + ": no scan with a known (true) pose");
 	ev.scans = scans.size();
 	mrpt::math::TPoint2D origin;
 	const cv::Mat1b freeMask =
@@ -86,6 +96,9 @@ std::string evalToJson(const TReferenceEval& e, const TReferenceEvalOptions& o)
 	  << "  \"radius_m\": " << jsonNumber(o.radius)
 	  << ",\n  \"path_distance_m\": " << jsonNumber(o.path_distance)
 	  << ",\n  \"scans\": " << e.scans
+	  << ",\n  \"skipped_scans\": " << e.skippedScans
+	  << ",\n  \"partial\": " << (e.partial ? "true" : "false")
+	  << ",\n  \"error\": " << topo::jsonQuote(e.error)
 	  << ",\n  \"reference_meet_points\": " << e.reference.size()
 	  << ",\n  \"detected_meet_points\": " << e.detected.size()
 	  << ",\n  \"true_positives\": " << st.true_positives

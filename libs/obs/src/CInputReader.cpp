@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <string>
 
 #include "gz_streams.h"
@@ -86,15 +87,30 @@ CInputReader::Ptr openInput(const std::string& path)
 	return std::make_shared<CRawlogReader>(path);
 }
 
-void accumulateOdometry(const TInputItem& it, mrpt::poses::CPose2D& odo)
+bool isPossiblePose(const mrpt::math::TPose2D& p)
 {
+	return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.phi) &&
+	       std::abs(p.x) <= kMaxOdometry_m && std::abs(p.y) <= kMaxOdometry_m;
+}
+
+bool accumulateOdometry(const TInputItem& it, mrpt::poses::CPose2D& odo)
+{
+	mrpt::poses::CPose2D next = odo;
 	if (it.hasOdometryIncrement)
-		odo = odo + it.odometryIncrement;
+	{
+		if (!isPossiblePose(it.odometryIncrement.asTPose()))
+			return false;
+		next = next + it.odometryIncrement;
+	}
 	if (auto o =
 	        std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(it.obs))
-		odo = o->odometry;
+		next = o->odometry;
 	if (it.hasOdometry)
-		odo = mrpt::poses::CPose2D(it.odometry);
+		next = mrpt::poses::CPose2D(it.odometry);
+	if (!isPossiblePose(next.asTPose()))
+		return false;
+	odo = next;
+	return true;
 }
 
 }  // namespace gvgmap::obs

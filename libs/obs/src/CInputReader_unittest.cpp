@@ -4,11 +4,16 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "unittest_helpers.h"
 
+using gvgmap::obs::accumulateOdometry;
+using gvgmap::obs::isPossiblePose;
 using gvgmap::obs::openInput;
+using gvgmap::obs::TInputItem;
 
 namespace
 {
@@ -89,4 +94,36 @@ TEST(openInput, firstLine)
 	EXPECT_EQ(gvgmap::obs::firstLine("abc  \ndef\n"), "abc");
 	EXPECT_EQ(gvgmap::obs::firstLine("one"), "one");
 	EXPECT_EQ(gvgmap::obs::firstLine(""), "");
+}
+
+TEST(accumulateOdometry, impossibleReadingsLeaveTheOdometryAsItWas)
+{
+	using mrpt::poses::CPose2D;
+	CPose2D odo(1, 2, 0.5);
+	TInputItem it;
+	it.hasOdometryIncrement = true;
+	it.odometryIncrement = CPose2D(0.5, 0, 0);
+	EXPECT_TRUE(accumulateOdometry(it, odo));
+	EXPECT_NEAR(odo.x(), 1 + 0.5 * std::cos(0.5), 1e-12);
+	const CPose2D good = odo;
+	// A corrupt action: an increment of 1e30 m or NaN.
+	for (const CPose2D& bad :
+	     {CPose2D(1e30, 0, 0), CPose2D(std::nan(""), 0, 0),
+	      CPose2D(0, 0, std::nan(""))})
+	{
+		it.odometryIncrement = bad;
+		EXPECT_FALSE(accumulateOdometry(it, odo));
+		EXPECT_EQ(odo, good);
+	}
+	// Absolute odometry (CARMEN laser lines) beyond 100 km.
+	TInputItem abs;
+	abs.hasOdometry = true;
+	abs.odometry = {2e5, 0, 0};
+	EXPECT_FALSE(accumulateOdometry(abs, odo));
+	EXPECT_EQ(odo, good);
+	abs.odometry = {9e4, -3, 1};
+	EXPECT_TRUE(accumulateOdometry(abs, odo));
+	EXPECT_EQ(odo, CPose2D(9e4, -3, 1));
+	EXPECT_FALSE(
+	    isPossiblePose({0, std::numeric_limits<double>::infinity(), 0}));
 }

@@ -7,6 +7,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include <filesystem>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,10 @@ namespace
  * the outermost message and, when nested, the innermost one (the cause). */
 std::string reasonOf(const std::exception& e)
 {
+	// A corrupt size field makes MRPT allocate more than the memory budget
+	// (apps/common/memoryLimit.h) allows.
+	if (dynamic_cast<const std::bad_alloc*>(&e))
+		return "out of memory while reading it (a corrupt size field?)";
 	const std::string text = e.what();
 	const std::string tag = "Message:";
 	std::vector<std::string> messages;

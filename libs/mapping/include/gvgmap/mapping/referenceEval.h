@@ -36,11 +36,18 @@ struct TReferenceEval
 	std::vector<mrpt::math::TPoint2D> freeBorder;
 	gvg::TMatchStats stats;
 	size_t scans = 0;
+	/** Scans left out: an impossible true pose or scan header. */
+	size_t skippedScans = 0;
+	/** The log is damaged: the reference is built from what was read
+	 * before `error` (the reader's one-line message). */
+	bool partial = false;
+	std::string error;
 };
 
 /** Reads `logPath` (any input openInput() accepts whose scans carry a true
- * pose) and scores `map` against it. Throws std::runtime_error when the log
- * has no scans with poses. */
+ * pose) and scores `map` against it; a damaged log is read up to the damage
+ * (partial). Throws std::runtime_error when the log has no scans with
+ * poses. */
 TReferenceEval evaluateAgainstLog(
     const gvg::TGvgGraph& map, const std::string& logPath,
     const TReferenceEvalOptions& opts = {});

@@ -122,11 +122,19 @@ private:
  * missing or unreadable. */
 CInputReader::Ptr openInput(const std::string& path);
 
+/** Odometry coordinates and increments beyond this are corrupt [m]: no
+ * building is 100 km across, and MRPT grids would try to cover them. */
+constexpr double kMaxOdometry_m = 1e5;
+
+/** A pose a file can really hold: finite, within kMaxOdometry_m of 0. */
+bool isPossiblePose(const mrpt::math::TPose2D& p);
+
 /** Updates `odo`, the robot's odometry pose, with what `it` carries: an
  * action's increment (sensory-frame rawlogs), a CObservationOdometry
  * (observations rawlogs, CARMEN ODOM), or the odometry written in a CARMEN
- * laser line. */
-void accumulateOdometry(const TInputItem& it, mrpt::poses::CPose2D& odo);
+ * laser line. Returns false, leaving `odo` as it was, when that pose or
+ * increment is not finite or beyond kMaxOdometry_m (a corrupt file). */
+bool accumulateOdometry(const TInputItem& it, mrpt::poses::CPose2D& odo);
 
 /** First line of an exception text (MRPT exceptions carry a multi-line
  * call stack), without trailing blanks. */
