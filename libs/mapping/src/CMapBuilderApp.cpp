@@ -1,5 +1,6 @@
 #include <gvgmap/laser/scanRepair.h>
 #include <gvgmap/mapping/CMapBuilderApp.h>
+#include <gvgmap/mapping/warningLog.h>
 #include <gvgmap/obs/CObservationGvgMeetPoint.h>
 #include <gvgmap/obs/CObservationGvgScanFeatures.h>
 #include <gvgmap/obs/readers.h>
@@ -200,12 +201,8 @@ TMapBuildResult CMapBuilderApp::run(
 	std::set<std::string> otherLabels;  // scans skipped for their label
 	mrpt::Clock::time_point lastStamp{};
 	mrpt::system::CTicTac progressClock, scanClock;
-	auto warn = [&](const std::string& w)
-	{
-		res.warningCount++;
-		if (res.warnings.size() < 1000)
-			res.warnings.push_back(topo::printable(w));
-	};
+	TWarningLog warnings;
+	auto warn = [&](const std::string& w) { warnings.add(topo::printable(w)); };
 
 	obs::TInputItem it;
 	while (!interruptRequested && reader->next(it))
@@ -365,6 +362,8 @@ TMapBuildResult CMapBuilderApp::run(
 		    input + ": no 2D scan labelled '" + laserLabel +
 		    "' (labels seen: " + seen + ")");
 	}
+	res.warnings = warnings.lines();
+	res.warningCount = warnings.count();
 
 	// Layout, then every scan placed through its anchor node.
 	builder.finish();
