@@ -334,6 +334,38 @@ void writeCorridorRawlog(const std::string& file, size_t n, EDIT&& edit)
 }
 }  // namespace
 
+TEST(GvgmapBuildBadInput, inputWithoutLaserScansExitsOneAndSaysWhatItHolds)
+{
+	// A readable rawlog with nothing to map (MRPT's range-only and 3D sample
+	// rawlogs are such): exit 1, one line naming what the file holds.
+	registerClasses();
+	const std::string dir = freshDir("bad_input_no_scans");
+	const std::string input = dir + "/odometry-only.rawlog";
+	{
+		mrpt::io::CFileGZOutputStream f(input);
+		auto arch = mrpt::serialization::archiveFrom(f);
+		for (size_t i = 0; i < 7; i++)
+			arch << *odometry(0.1 * double(i), 1000.0 + 0.2 * double(i));
+	}
+	const std::string out = dir + "/out";
+	const auto run = buildMap(input, out);
+	EXPECT_EQ(run.signal, 0);
+	EXPECT_EQ(run.exitCode, 1);
+	const std::string error =
+	    input +
+	    ": no 2D laser scan (CObservation2DRangeScan) to map; it holds "
+	    "mrpt::obs::CObservationOdometry x7";
+	EXPECT_EQ(
+	    splitLines(run.err),
+	    std::vector<std::string>{
+	        "gvgmap-build: " + error + " (empty map written)"});
+	const std::string report = reportOf(out);
+	EXPECT_EQ(jsonString(report, "error"), error);
+	EXPECT_EQ(jsonBool(report, "partial"), false);
+	EXPECT_EQ(jsonNumber(report, "scans"), 0.0);
+	EXPECT_EQ(jsonNumber(report, "objects"), 7.0);
+}
+
 TEST(GvgmapBuildBadInput, unknownClassStopsThePartialMap)
 {
 	registerClasses();

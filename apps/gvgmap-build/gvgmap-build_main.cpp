@@ -85,6 +85,12 @@ int main(int argc, char** argv)
 			          << " (partial map written)\n";
 			return 2;
 		}
+		if (r.scans == 0)  // a readable file with nothing to map
+		{
+			std::cerr << "gvgmap-build: " << gvgmap::topo::printable(r.error)
+			          << " (empty map written)\n";
+			return 1;
+		}
 		return 0;
 	}
 	catch (const std::exception& e)

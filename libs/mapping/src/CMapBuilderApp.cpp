@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -198,7 +199,8 @@ TMapBuildResult CMapBuilderApp::run(
 	std::vector<double> laserUs;
 	std::vector<TScanRecord> records;
 	std::string laserLabel = options.laser_label;
-	std::set<std::string> otherLabels;  // scans skipped for their label
+	std::set<std::string> otherLabels;          // scans skipped for their label
+	std::map<std::string, size_t> classesRead;  // to say what a log holds
 	mrpt::Clock::time_point lastStamp{};
 	mrpt::system::CTicTac progressClock, scanClock;
 	TWarningLog warnings;
@@ -223,6 +225,7 @@ TMapBuildResult CMapBuilderApp::run(
 			warn(where + ": impossible true pose ignored");
 			it.hasTruth = false;
 		}
+		classesRead[it.obs->GetRuntimeClass()->className]++;
 		auto scan =
 		    std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(
 		        it.obs);
@@ -358,9 +361,22 @@ TMapBuildResult CMapBuilderApp::run(
 		std::string seen;
 		for (const auto& l : otherLabels)
 			seen += (seen.empty() ? "'" : ", '") + l + "'";
-		warn(
-		    input + ": no 2D scan labelled '" + laserLabel +
-		    "' (labels seen: " + seen + ")");
+		res.error = input + ": no 2D scan labelled '" + laserLabel +
+		            "' (labels seen: " + seen + ")";
+		warn(res.error);
+	}
+	if (res.scans == 0 && otherLabels.empty() && !res.partial)
+	{
+		// E.g. MRPT's range-only or 3D sample rawlogs: say what is there.
+		std::string held;
+		for (const auto& [name, n] : classesRead)
+			held +=
+			    (held.empty() ? "" : ", ") + name + " x" + std::to_string(n);
+		res.error =
+		    input + ": no 2D laser scan (CObservation2DRangeScan) to map" +
+		    (held.empty() ? std::string(": the file holds no observation")
+		                  : "; it holds " + held);
+		warn(res.error);
 	}
 	res.warnings = warnings.lines();
 	res.warningCount = warnings.count();
