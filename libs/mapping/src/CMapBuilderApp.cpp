@@ -13,6 +13,7 @@
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/system/CTicTac.h>
+#include <mrpt/system/progress.h>
 #include <mrpt/system/string_utils.h>
 
 #include <algorithm>
@@ -332,9 +333,13 @@ TMapBuildResult CMapBuilderApp::run(
 		if (!quiet && progressClock.Tac() > 1.0)
 		{
 			progressClock.Tic();
-			std::cerr << "\r[gvgmap-build] scans " << res.scans
-			          << " | meet-points " << builder.graph().nodes.size()
-			          << " | edges " << builder.graph().edges.size()
+			std::cerr << "\r[gvgmap-build] ";
+			if (const double f = reader->progress(); f >= 0)
+				std::cerr << mrpt::system::progress(f, 20) << " "
+				          << static_cast<int>(100 * f) << "% | ";
+			std::cerr << "scans " << res.scans << " | meet-points "
+			          << builder.graph().nodes.size() << " | edges "
+			          << builder.graph().edges.size()
 			          << " | pending hypotheses " << builder.pendingTracks()
 			          << "   " << std::flush;
 		}

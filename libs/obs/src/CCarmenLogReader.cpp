@@ -298,6 +298,11 @@ CCarmenLogReader::CCarmenLogReader(
 
 CCarmenLogReader::~CCarmenLogReader() = default;
 
+double CCarmenLogReader::progress() const
+{
+	return m_impl->lines.fraction();
+}
+
 size_t CCarmenLogReader::linesRead() const
 {
 	return m_impl->lines.lineNumber();

@@ -127,3 +127,43 @@ TEST(accumulateOdometry, impossibleReadingsLeaveTheOdometryAsItWas)
 	EXPECT_FALSE(
 	    isPossiblePose({0, std::numeric_limits<double>::infinity(), 0}));
 }
+
+TEST(openInput, progressIsTheShareOfTheFileRead)
+{
+	gvgmap::obs::test::TempDir dir("progress");
+	std::string text;
+	for (int i = 0; i < 4000; i++)
+		text += "ODOM 1 2 0.5 0 0 0 " + std::to_string(5 + i) + ".0 h 5.0\n";
+	writeText(dir.file("a.log"), text);
+	{
+		mrpt::io::CFileGZOutputStream f(dir.file("a.log.gz"));
+		f.Write(text.data(), text.size());
+	}
+	{
+		mrpt::io::CFileGZOutputStream f(dir.file("c.rawlog"));
+		auto arch = mrpt::serialization::archiveFrom(f);
+		for (int i = 0; i < 100; i++)
+			arch << *mrpt::obs::CObservation2DRangeScan::Create();
+	}
+	gvgmap::obs::TInputItem it;
+	for (const char* name : {"a.log", "a.log.gz"})
+	{
+		// Lines are read 64 KiB at a time: the first line brings one block.
+		auto r = openInput(dir.file(name));
+		EXPECT_EQ(r->progress(), 0.0) << name;
+		ASSERT_TRUE(r->next(it));
+		EXPECT_NEAR(r->progress(), 65536.0 / double(text.size()), 1e-12);
+		while (r->next(it))
+			;
+		EXPECT_EQ(r->itemsRead(), 4000u);
+		EXPECT_EQ(r->progress(), 1.0) << name;
+	}
+	auto r = openInput(dir.file("c.rawlog"));
+	for (int i = 0; i < 50; i++)
+		ASSERT_TRUE(r->next(it));
+	EXPECT_NEAR(r->progress(), 0.5, 0.01);  // objects of one size
+	while (r->next(it))
+		;
+	EXPECT_FALSE(r->partial()) << r->error();
+	EXPECT_EQ(r->progress(), 1.0);
+}

@@ -53,6 +53,11 @@ CRawlogReader::CRawlogReader(const std::string& path)
 
 CRawlogReader::~CRawlogReader() = default;
 
+double CRawlogReader::progress() const
+{
+	return m_impl->stream.fraction();
+}
+
 size_t CRawlogReader::objectsRead() const
 {
 	return m_impl->objects;

@@ -20,14 +20,16 @@ TGzipTrailer readGzipTrailer(const std::string& path)
 {
 	TGzipTrailer t;
 	std::ifstream f(path, std::ios::binary);
+	f.seekg(0, std::ios::end);
+	const auto size = static_cast<long long>(f.tellg());
+	t.fileSize = size > 0 ? static_cast<uint64_t>(size) : 0;
+	f.seekg(0, std::ios::beg);
 	unsigned char magic[2] = {0, 0};
 	if (!f.read(reinterpret_cast<char*>(magic), 2))
 		return t;
 	t.isGzip = magic[0] == 0x1f && magic[1] == 0x8b;
 	if (!t.isGzip)
 		return t;
-	f.seekg(0, std::ios::end);
-	const auto size = static_cast<long long>(f.tellg());
 	if (size < 18)  // 10-byte header + 8-byte trailer
 	{
 		t.tooShort = true;
@@ -43,6 +45,14 @@ TGzipTrailer readGzipTrailer(const std::string& path)
 	t.isize = uint32_t(b[0]) | (uint32_t(b[1]) << 8) | (uint32_t(b[2]) << 16) |
 	          (uint32_t(b[3]) << 24);
 	return t;
+}
+
+double readFraction(const TGzipTrailer& t, uint64_t bytes)
+{
+	const uint64_t total = t.isGzip ? t.isize : t.fileSize;
+	if (total == 0 || bytes > total)
+		return -1;
+	return static_cast<double>(bytes) / static_cast<double>(total);
 }
 
 std::string checkComplete(const TGzipTrailer& t, uint64_t decompressed)
@@ -72,6 +82,7 @@ void openOrThrow(mrpt::io::CFileGZInputStream& in, const std::string& path)
 CCheckedGzStream::CCheckedGzStream(const std::string& path) : m_path(path)
 {
 	openOrThrow(m_in, path);
+	m_trailer = readGzipTrailer(path);
 }
 
 size_t CCheckedGzStream::Read(void* buf, size_t count)
@@ -80,6 +91,7 @@ size_t CCheckedGzStream::Read(void* buf, size_t count)
 	if (n == kGzError)
 		throw std::runtime_error(
 		    "corrupt or truncated compressed data (gzip read error)");
+	m_bytes += n;
 	return n;
 }
 

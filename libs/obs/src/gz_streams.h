@@ -28,8 +28,13 @@ struct TGzipTrailer
 	bool isGzip = false;    //!< starts with the gzip magic bytes 1f 8b
 	bool tooShort = false;  //!< shorter than a gzip header + trailer
 	uint32_t isize = 0;     //!< decompressed size mod 2^32 (last 4 bytes)
+	uint64_t fileSize = 0;  //!< bytes on disk
 };
 TGzipTrailer readGzipTrailer(const std::string& path);
+
+/** How much of the file `bytes` (decompressed) bytes are, in [0, 1]; -1
+ * when unknown (a gzip file of 4 GiB or more once decompressed). */
+double readFraction(const TGzipTrailer& t, uint64_t bytes);
 
 /** Empty when `decompressed` bytes is all the file should hold, else a
  * one-line reason. Plain (not gzipped) files are always complete. */
@@ -55,6 +60,8 @@ public:
 	{
 		return checkComplete(m_trailer, m_bytes);
 	}
+	/** Share of the file read so far (readFraction()). */
+	double fraction() const { return readFraction(m_trailer, m_bytes); }
 
 private:
 	mrpt::io::CFileGZInputStream m_in;
@@ -78,6 +85,8 @@ public:
 	bool failed() const { return m_failed; }
 	/** One-line reason when failed(). */
 	const std::string& failure() const { return m_failure; }
+	/** Share of the file read so far (readFraction()). */
+	double fraction() const { return readFraction(m_trailer, m_bytes); }
 
 private:
 	bool fill();

@@ -53,6 +53,7 @@ public:
 
 	bool next(TInputItem& out) override;
 	std::string formatName() const override { return "carmen"; }
+	double progress() const override;
 
 	const TOptions& options() const { return m_options; }
 	/** Laser items returned so far. */

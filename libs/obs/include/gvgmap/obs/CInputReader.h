@@ -83,6 +83,11 @@ public:
 	/** A short name of the format: "rawlog" or "carmen". */
 	virtual std::string formatName() const = 0;
 
+	/** Share of the file read so far, in [0, 1] (decompressed bytes of a
+	 * gzipped file against the size its trailer records); -1 when unknown.
+	 * For progress bars. */
+	virtual double progress() const { return -1; }
+
 	/** The path given to the constructor. */
 	const std::string& path() const { return m_path; }
 	/** True when reading stopped before the end of the file on an error. */

@@ -33,6 +33,7 @@ public:
 
 	bool next(TInputItem& out) override;
 	std::string formatName() const override { return "rawlog"; }
+	double progress() const override;
 
 	/** The external images folder set with CImage::setImagesPathBase(), or
 	 * empty when "<basename>_Images" does not exist. */
