@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <new>
 #include <string>
 
@@ -16,7 +17,19 @@ std::size_t memoryBudgetBytes()
 	const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
 	if (pages <= 0 || size <= 0)
 		return 0;
-	return static_cast<std::size_t>(pages) * static_cast<std::size_t>(size) / 2;
+	std::size_t memory =
+	    static_cast<std::size_t>(pages) * static_cast<std::size_t>(size);
+	// In a container, its cgroup's limit (v2, then v1) is the memory there is.
+	for (const char* f :
+	     {"/sys/fs/cgroup/memory.max",
+	      "/sys/fs/cgroup/memory/memory.limit_in_bytes"})
+		if (std::ifstream in(f); in)
+		{
+			unsigned long long limit = 0;
+			if (in >> limit && limit > 0 && limit < memory)
+				memory = static_cast<std::size_t>(limit);
+		}
+	return memory / 2;
 }
 
 void applyMemoryBudget()

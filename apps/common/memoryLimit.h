@@ -15,7 +15,8 @@
 namespace gvgmap::apps
 {
 /** The budget: GVGMAP_MEMORY_LIMIT_MB if set (0 = none), else half of the
- * physical memory. */
+ * memory: the physical memory, or the container's cgroup limit if lower
+ * ("max" there reads as no limit). */
 std::size_t memoryBudgetBytes();
 
 /** Caps this process's data segment (setrlimit RLIMIT_DATA: heap and
