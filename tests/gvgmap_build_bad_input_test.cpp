@@ -442,6 +442,19 @@ TEST(GvgmapBuildBadInput, impossibleRangesHeadersAndOdometryAreWarnedAbout)
 	const std::string json = readText(out + "/map.json");
 	EXPECT_FALSE(contains(json, "e+30")) << "a pose of 1e30 m in map.json";
 	EXPECT_EQ(scansIn(out + "/annotated.rawlog"), kN);
+	// annotated.rawlog holds the repaired scan: no-echo returns there.
+	auto r = gvgmap::obs::openInput(out + "/annotated.rawlog");
+	gvgmap::obs::TInputItem it;
+	CObservation2DRangeScan::Ptr first;
+	while (!first && r->next(it))
+		first = std::dynamic_pointer_cast<CObservation2DRangeScan>(it.obs);
+	ASSERT_TRUE(first);
+	for (size_t b : {10, 20, 30})
+	{
+		EXPECT_FALSE(first->getScanRangeValidity(b)) << b;
+		EXPECT_EQ(first->getScanRange(b), first->maxRange) << b;
+	}
+	EXPECT_TRUE(first->getScanRangeValidity(11));
 }
 
 TEST(GvgmapBuildBadInput, oddScansAndOdometryAreWarnedAbout)

@@ -211,6 +211,13 @@ TMapBuildResult CMapBuilderApp::run(
 	while (!interruptRequested && reader->next(it))
 	{
 		res.objects++;
+		auto scan =
+		    std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(
+		        it.obs);
+		// Before anything uses the scan, annotated.rawlog included (MRPT's
+		// grids, and RawLogViewer's, choke on ranges of 1e30 m).
+		const auto repair =
+		    scan ? laser::repairScan(*scan) : laser::TScanRepair{};
 		if (rawlogOut)
 			rawlogOut->item(it);
 		const std::string where =
@@ -227,9 +234,6 @@ TMapBuildResult CMapBuilderApp::run(
 			it.hasTruth = false;
 		}
 		classesRead[it.obs->GetRuntimeClass()->className]++;
-		auto scan =
-		    std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(
-		        it.obs);
 		if (!scan)
 			continue;
 		if (laserLabel.empty())
@@ -239,7 +243,6 @@ TMapBuildResult CMapBuilderApp::run(
 			otherLabels.insert(scan->sensorLabel);
 			continue;
 		}
-		const auto repair = laser::repairScan(*scan);
 		if (!repair.unusable.empty())
 		{
 			warn(where + ": " + repair.unusable + ": scan skipped");
