@@ -364,6 +364,20 @@ TEST(GvgmapBuildBadInput, inputWithoutLaserScansExitsOneAndSaysWhatItHolds)
 	EXPECT_EQ(jsonBool(report, "partial"), false);
 	EXPECT_EQ(jsonNumber(report, "scans"), 0.0);
 	EXPECT_EQ(jsonNumber(report, "objects"), 7.0);
+
+	// Scans, but none with the label asked for.
+	const std::string labelled = dir + "/labelled.rawlog";
+	writeCorridorRawlog(labelled, 5, [](size_t, auto&, auto&) {});
+	const std::string ini = dir + "/front.ini";
+	writeText(ini, "[output]\nlaser_label = FRONT\n");
+	const auto other = buildMap(labelled, dir + "/out2", {"--config", ini});
+	EXPECT_EQ(other.exitCode, 1);
+	EXPECT_EQ(
+	    splitLines(other.err),
+	    std::vector<std::string>{
+	        "gvgmap-build: " + labelled +
+	        ": no 2D scan labelled 'FRONT' (labels seen: 'LASER') (empty map "
+	        "written)"});
 }
 
 TEST(GvgmapBuildBadInput, unknownClassStopsThePartialMap)

@@ -369,9 +369,11 @@ TMapBuildResult CMapBuilderApp::run(
 		std::string seen;
 		for (const auto& l : otherLabels)
 			seen += (seen.empty() ? "'" : ", '") + l + "'";
-		res.error = input + ": no 2D scan labelled '" + laserLabel +
-		            "' (labels seen: " + seen + ")";
-		warn(res.error);
+		const std::string none = input + ": no 2D scan labelled '" +
+		                         laserLabel + "' (labels seen: " + seen + ")";
+		warn(none);
+		if (!res.partial)  // else the damage is the error
+			res.error = none;
 	}
 	if (res.scans == 0 && otherLabels.empty() && !res.partial)
 	{
