@@ -1,6 +1,9 @@
 /* gvgmap-eval --gt end to end: a simulated drive through the T junction
  * world, mapped by gvgmap-build, scored against its ground_truth.json. */
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
 
 #include "gvgmap_test_helpers.h"
 
@@ -64,6 +67,22 @@ TEST(gvgmap_eval_gt, scoresASimulatedRun)
 		EXPECT_TRUE(j["junctions"][k].is_number()) << k;
 	EXPECT_TRUE(j["topology_equal"].is_boolean());
 	EXPECT_TRUE(j["edges"]["unmatched_truth"].is_array());
+
+	// --details-png: one 300 px tile per junction no match holds, 4 a row;
+	// with a radius of 1 cm none matches.
+	const auto tight =
+	    run("gvgmap-eval",
+	        {"--map", map, "--gt", gt, "--radius", "0.01", "--details-png",
+	         dir + "/details.png"},
+	        dir);
+	ASSERT_EQ(tight.exitCode, 0) << tight.err;
+	const auto t = nlohmann::json::parse(tight.out)["junctions"];
+	const int tiles = t["map"].get<int>() + t["truth"].get<int>();
+	ASSERT_EQ(t["matched"].get<int>(), 0);
+	const cv::Mat details = cv::imread(dir + "/details.png");
+	ASSERT_FALSE(details.empty());
+	EXPECT_EQ(details.cols, 300 * std::min(tiles, 4));
+	EXPECT_EQ(details.rows, 300 * ((tiles + 3) / 4));
 
 	const auto wide =
 	    run("gvgmap-eval", {"--map", map, "--gt", gt, "--radius", "2"}, dir);

@@ -5,6 +5,7 @@
 #include <gvgmap/sim/groundTruthGvg.h>
 #include <gvgmap/sim/truthEval.h>
 #include <gvgmap/topo/CTopoMap.h>
+#include <gvgmap/topo/detailSheet.h>
 #include <gvgmap/topo/render.h>
 #include <gvgmap/topo/textIo.h>
 #include <mrpt/3rdparty/tclap/CmdLine.h>
@@ -41,6 +42,9 @@ int main(int argc, char** argv)
 	    "j", "json", "write the metrics here", false, "", "OUT", cmd);
 	TCLAP::ValueArg<std::string> argPng(
 	    "", "png", "overlay picture", false, "", "OUT.png", cmd);
+	TCLAP::ValueArg<std::string> argDetails(
+	    "", "details-png", "close-ups of every missed and every false junction",
+	    false, "", "OUT.png", cmd);
 	if (const auto code =
 	        gvgmap::apps::parseCommandLine(cmd, argc, argv, "gvgmap-eval"))
 		return *code;
@@ -65,6 +69,7 @@ int main(int argc, char** argv)
 		r.graph = graph;
 		std::string json;
 		std::string partialError;  // a damaged reference log
+		std::vector<gvgmap::topo::TDetailTile> details;
 		if (argGt.isSet())
 		{
 			gvgmap::sim::TTruthScene scene;
@@ -76,6 +81,8 @@ int main(int argc, char** argv)
 				throw std::invalid_argument("--radius must be >= 0");
 			const auto ev = gvgmap::sim::evaluateAgainstTruth(graph, truth, o);
 			json = gvgmap::sim::truthEvalToJson(ev, o);
+			details =
+			    gvgmap::sim::junctionDisagreements(graph, truth, ev.junctions);
 			for (const auto& m : truth.meetPoints)
 				r.referenceJunctions.push_back(m.position);
 			for (const auto& e : truth.edges)
@@ -94,6 +101,8 @@ int main(int argc, char** argv)
 			const auto ev = gvgmap::mapping::evaluateAgainstLog(
 			    graph, argLog.getValue(), o);
 			json = gvgmap::mapping::evalToJson(ev, o);
+			details = gvgmap::topo::disagreementTiles(
+			    ev.detected, ev.reference, ev.stats.matches);
 			if (ev.partial)
 				partialError = ev.error;
 			r.truthTrajectory = ev.path;
@@ -107,6 +116,10 @@ int main(int argc, char** argv)
 			    argJson.getValue(), [&](std::ostream& s) { s << json; });
 		if (argPng.isSet())
 			gvgmap::topo::writeMapPng(r, argPng.getValue());
+		if (argDetails.isSet())
+			gvgmap::topo::writePngAtomically(
+			    gvgmap::topo::renderDetailSheet(r, details),
+			    argDetails.getValue());
 		if (!partialError.empty())
 		{
 			std::cerr << "gvgmap-eval: " << partialError

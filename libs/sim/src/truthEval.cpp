@@ -252,4 +252,42 @@ std::string truthEvalToJson(const TTruthEval& e, const TTruthEvalOptions& o)
 	return s.str();
 }
 
+std::vector<topo::TDetailTile> junctionDisagreements(
+    const gvg::TGvgGraph& graph, const TTrueGvg& truth,
+    const TTruthPointStats& s)
+{
+	std::vector<mrpt::math::TPoint2D> detected, reference;
+	std::map<uint32_t, int> mapIndex, trueIndex;
+	const auto mapPoint = [&](uint32_t id)
+	{
+		if (!mapIndex.count(id))
+		{
+			mapIndex[id] = static_cast<int>(detected.size());
+			for (const auto& n : graph.nodes)
+				if (n.id == id)
+					detected.emplace_back(n.mapPose.x, n.mapPose.y);
+		}
+		return mapIndex[id];
+	};
+	const auto truePoint = [&](uint32_t id)
+	{
+		if (!trueIndex.count(id))
+		{
+			trueIndex[id] = static_cast<int>(reference.size());
+			for (const auto& m : truth.meetPoints)
+				if (m.id == id)
+					reference.push_back(m.position);
+		}
+		return trueIndex[id];
+	};
+	std::vector<std::pair<int, int>> pairs;
+	for (const auto& [m, t] : s.matches)
+		pairs.emplace_back(mapPoint(m), truePoint(t));
+	for (uint32_t m : s.unmatched_map)
+		mapPoint(m);
+	for (uint32_t t : s.unmatched_truth)
+		truePoint(t);
+	return topo::disagreementTiles(detected, reference, pairs);
+}
+
 }  // namespace gvgmap::sim

@@ -750,14 +750,18 @@ cv::Mat renderMapImage(const TMapRenderData& d, const TPngOptions& o)
 	return img;
 }
 
-void writeMapPng(
-    const TMapRenderData& d, const std::string& path, const TPngOptions& o)
+void writePngAtomically(const cv::Mat& img, const std::string& path)
 {
-	const cv::Mat img = renderMapImage(d, o);
 	std::vector<uchar> buf;
 	if (!cv::imencode(".png", img, buf))
 		THROW_EXCEPTION_FMT("PNG encoding failed for '%s'", path.c_str());
 	writeFileAtomically(path, buf);
+}
+
+void writeMapPng(
+    const TMapRenderData& d, const std::string& path, const TPngOptions& o)
+{
+	writePngAtomically(renderMapImage(d, o), path);
 }
 
 }  // namespace gvgmap::topo

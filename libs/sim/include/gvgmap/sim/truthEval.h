@@ -17,6 +17,7 @@
 
 #include <gvgmap/gvg/TGvgGraph.h>
 #include <gvgmap/sim/groundTruthGvg.h>
+#include <gvgmap/topo/detailSheet.h>
 
 #include <cstdint>
 #include <string>
@@ -87,5 +88,11 @@ TTruthEval evaluateAgainstTruth(
  * "truth", "matched", "precision", "recall", "unmatched_map",
  * "unmatched_truth"}), "topology_equal". */
 std::string truthEvalToJson(const TTruthEval& e, const TTruthEvalOptions& o);
+
+/** Close-ups of the map nodes and true meet-points of `s` (the junctions,
+ * say) that no match holds, for topo::renderDetailSheet(). */
+std::vector<topo::TDetailTile> junctionDisagreements(
+    const gvg::TGvgGraph& graph, const TTrueGvg& truth,
+    const TTruthPointStats& s);
 
 }  // namespace gvgmap::sim

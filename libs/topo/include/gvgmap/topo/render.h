@@ -141,6 +141,10 @@ TPngMapping computePngMapping(
 cv::Mat renderMapImage(
     const TMapRenderData& d, const TPngOptions& opts = TPngOptions());
 
+/** `img` encoded as PNG, written to path + ".tmp" and renamed to path.
+ * Throws std::exception on failure (e.g. missing directory). */
+void writePngAtomically(const cv::Mat& img, const std::string& path);
+
 /** renderMapImage() encoded as PNG, written to path + ".tmp" and renamed to
  * path. Throws std::exception on failure (e.g. missing directory). */
 void writeMapPng(
