@@ -332,6 +332,29 @@ void writeCorridorRawlog(const std::string& file, size_t n, EDIT&& edit)
 		arch << *odo << *scan;
 	}
 }
+
+/** Checks a run that warned but was not damaged (exit 0, nothing on
+ * stderr, report complete, not partial, no error) and returns its report. */
+std::string expectCleanRun(const TRun& run, const std::string& out)
+{
+	EXPECT_EQ(run.signal, 0) << "crashed";
+	EXPECT_EQ(run.exitCode, 0) << run.err;
+	EXPECT_EQ(run.err, "");
+	const std::string report = reportOf(out);
+	EXPECT_TRUE(jsonLooksComplete(report)) << report;
+	EXPECT_EQ(jsonBool(report, "partial"), false);
+	EXPECT_EQ(jsonString(report, "error"), std::string(""));
+	return report;
+}
+
+/** n odometry observations and nothing else. */
+void writeOdometryOnlyRawlog(const std::string& file, size_t n)
+{
+	mrpt::io::CFileGZOutputStream f(file);
+	auto arch = mrpt::serialization::archiveFrom(f);
+	for (size_t i = 0; i < n; i++)
+		arch << *odometry(0.1 * double(i), 1000.0 + 0.2 * double(i));
+}
 }  // namespace
 
 TEST(GvgmapBuildBadInput, inputWithoutLaserScansExitsOneAndSaysWhatItHolds)
@@ -341,12 +364,7 @@ TEST(GvgmapBuildBadInput, inputWithoutLaserScansExitsOneAndSaysWhatItHolds)
 	registerClasses();
 	const std::string dir = freshDir("bad_input_no_scans");
 	const std::string input = dir + "/odometry-only.rawlog";
-	{
-		mrpt::io::CFileGZOutputStream f(input);
-		auto arch = mrpt::serialization::archiveFrom(f);
-		for (size_t i = 0; i < 7; i++)
-			arch << *odometry(0.1 * double(i), 1000.0 + 0.2 * double(i));
-	}
+	writeOdometryOnlyRawlog(input, 7);
 	const std::string out = dir + "/out";
 	const auto run = buildMap(input, out);
 	EXPECT_EQ(run.signal, 0);
@@ -435,14 +453,7 @@ TEST(GvgmapBuildBadInput, impossibleRangesHeadersAndOdometryAreWarnedAbout)
 			    odo.odometry.x(1e30);
 	    });
 	const std::string out = dir + "/out";
-	const auto run = buildMap(input, out);
-	EXPECT_EQ(run.signal, 0) << "crashed";
-	ASSERT_EQ(run.exitCode, 0) << run.err;
-	EXPECT_EQ(run.err, "");
-
-	const std::string report = reportOf(out);
-	ASSERT_TRUE(jsonLooksComplete(report)) << report;
-	EXPECT_EQ(jsonBool(report, "partial"), false);
+	const std::string report = expectCleanRun(buildMap(input, out), out);
 	EXPECT_EQ(jsonNumber(report, "scans"), double(kN - 1));
 	const auto scanAt = [&](size_t pair)
 	{ return input + ": object #" + std::to_string(2 * pair + 1) + ": "; };
@@ -508,15 +519,7 @@ TEST(GvgmapBuildBadInput, oddScansAndOdometryAreWarnedAbout)
 			    odo.odometry.x_incr(50.0);
 	    });
 	const std::string out = dir + "/out";
-	const auto run = buildMap(input, out);
-	EXPECT_EQ(run.signal, 0) << "crashed";
-	ASSERT_EQ(run.exitCode, 0) << run.err;
-	EXPECT_EQ(run.err, "");
-
-	const std::string report = reportOf(out);
-	ASSERT_TRUE(jsonLooksComplete(report)) << report;
-	EXPECT_EQ(jsonBool(report, "partial"), false);
-	EXPECT_EQ(jsonString(report, "error"), std::string(""));
+	const std::string report = expectCleanRun(buildMap(input, out), out);
 	EXPECT_EQ(jsonNumber(report, "scans"), double(kN));
 	EXPECT_EQ(jsonNumber(report, "objects"), double(2 * kN));
 	EXPECT_EQ(jsonNumber(report, "empty_scans"), 3.0);
