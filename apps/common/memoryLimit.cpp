@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <new>
-#include <string>
 
 namespace gvgmap::apps
 {

@@ -40,12 +40,11 @@ TScanRepair repairScan(mrpt::obs::CObservation2DRangeScan& scan)
 	for (size_t i = 0; i < scan.getScanSize(); i++)
 	{
 		const float range = scan.getScanRange(i);
-		const bool nonFinite = !std::isfinite(range);
-		if (!nonFinite && range >= 0 && range <= limit)
+		const bool finite = std::isfinite(range);
+		if (finite && range >= 0 && range <= limit)
 			continue;
-		if (nonFinite)
-			r.nonFiniteRanges++;
-		else if (scan.getScanRangeValidity(i))
+		// NaN / inf: "no echo" in some drivers, made invalid, not counted.
+		if (finite && scan.getScanRangeValidity(i))
 			r.impossibleRanges++;
 		scan.setScanRange(i, scan.maxRange);  // the usual "no echo"
 		scan.setScanRangeValidity(i, false);

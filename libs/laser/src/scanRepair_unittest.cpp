@@ -40,7 +40,6 @@ TEST(scanRepair, corruptRangesBecomeInvalidNoEchoes)
 	const auto r = repairScan(s);
 	EXPECT_TRUE(r.unusable.empty());
 	EXPECT_EQ(r.impossibleRanges, 3u);  // 1e30, -4.6e20 and 90 (9 invalid)
-	EXPECT_EQ(r.nonFiniteRanges, 2u);
 	const std::vector<bool> valid = {true, false, false, false, false,
 	                                 true, true,  true,  false, false};
 	const std::vector<float> range = {2.5f,  80, 80, 80, 80,

@@ -220,17 +220,20 @@ TMapBuildResult CMapBuilderApp::run(
 		    scan ? laser::repairScan(*scan) : laser::TScanRepair{};
 		if (rawlogOut)
 			rawlogOut->item(it);
-		const std::string where =
-		    input + ": " +
-		    (it.lineNumber ? "line " + std::to_string(it.lineNumber)
-		                   : "object #" + std::to_string(it.objectIndex));
+		const auto where = [&]
+		{
+			return input + ": " +
+			       (it.lineNumber
+			            ? "line " + std::to_string(it.lineNumber)
+			            : "object #" + std::to_string(it.objectIndex));
+		};
 		if (!obs::accumulateOdometry(it, odo))
 			warn(
-			    where +
+			    where() +
 			    ": impossible odometry (not finite or beyond 100 km) ignored");
 		if (it.hasTruth && !obs::isPossiblePose(it.truth))
 		{
-			warn(where + ": impossible true pose ignored");
+			warn(where() + ": impossible true pose ignored");
 			it.hasTruth = false;
 		}
 		classesRead[it.obs->GetRuntimeClass()->className]++;
@@ -245,22 +248,22 @@ TMapBuildResult CMapBuilderApp::run(
 		}
 		if (!repair.unusable.empty())
 		{
-			warn(where + ": " + repair.unusable + ": scan skipped");
+			warn(where() + ": " + repair.unusable + ": scan skipped");
 			continue;
 		}
 		if (repair.impossibleRanges > 0)
 			warn(
-			    where + ": " + std::to_string(repair.impossibleRanges) +
+			    where() + ": " + std::to_string(repair.impossibleRanges) +
 			    " ranges negative or beyond maxRange: ignored");
 		if (haveScan && scan->timestamp < lastStamp)
-			warn(where + ": timestamp goes backwards");
+			warn(where() + ": timestamp goes backwards");
 		lastStamp = scan->timestamp;
 
 		const CPose2D inc = haveScan ? odo - odoAtLastScan : CPose2D();
 		if (haveScan && inc.norm() > options.builder.max_odometry_jump)
 		{
 			warn(
-			    where + ": odometry jump of " + std::to_string(inc.norm()) +
+			    where() + ": odometry jump of " + std::to_string(inc.norm()) +
 			    " m: path broken");
 			processor.reset();
 			icp->reset();
@@ -299,7 +302,7 @@ TMapBuildResult CMapBuilderApp::run(
 		{
 			res.emptyScans++;
 			if (res.emptyScans <= 20)
-				warn(where + ": scan without any valid range");
+				warn(where() + ": scan without any valid range");
 		}
 
 		// Plugin observations.

@@ -44,10 +44,11 @@ void TWarningLog::add(const std::string& warning)
 std::vector<std::string> TWarningLog::lines() const
 {
 	std::vector<std::string> out = m_kept;
+	size_t summaries = 0;
 	for (const auto& k : m_kindOrder)
 	{
 		const TKind& kind = m_kinds.at(k);
-		if (kind.seen > kMaxPerKind && out.size() < kMaxLines + 100)
+		if (kind.seen > kMaxPerKind && summaries++ < kMaxSummaries)
 			out.push_back(
 			    std::to_string(kind.seen - kMaxPerKind) +
 			    " more warnings like: " + kind.first);

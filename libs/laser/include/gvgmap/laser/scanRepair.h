@@ -23,10 +23,6 @@ struct TScanRepair
 	 * maxRange x kRangeSlack + 1 m: corrupt, now invalid "no echo" returns
 	 * (range = maxRange). */
 	size_t impossibleRanges = 0;
-	/** Returns whose range is NaN or infinite (no echo, or a failed
-	 * measurement, as some drivers write them), valid or not: now invalid
-	 * with range maxRange; the scan filter ignored them anyway. */
-	size_t nonFiniteRanges = 0;
 };
 
 /** Largest sensor offset from the robot accepted in sensorPose [m]. */
@@ -39,7 +35,9 @@ constexpr double kRangeSlack = 1.1;
 /** Checks the header of `scan` (finite maxRange in (0, 1000] m, aperture in
  * (0, 2 pi], finite sensorPose within 100 m of the robot) and makes every
  * impossible or non-finite range an invalid one at maxRange (also those
- * already flagged invalid: MRPT's grids still read their values). */
+ * already flagged invalid: MRPT's grids still read their values). NaN and
+ * inf are not counted: drivers write them for "no echo", and the scan
+ * filter ignored them anyway. */
 TScanRepair repairScan(mrpt::obs::CObservation2DRangeScan& scan);
 
 }  // namespace gvgmap::laser

@@ -18,13 +18,15 @@ class TWarningLog
 {
 public:
 	static constexpr size_t kMaxPerKind = 5;
-	static constexpr size_t kMaxLines = 1000;
+	static constexpr size_t kMaxLines = 1000;     //!< warnings kept
+	static constexpr size_t kMaxSummaries = 100;  //!< "N more" lines
 
 	void add(const std::string& warning);
 	/** Every warning added, kept or not. */
 	size_t count() const { return m_count; }
 	/** The warnings kept, in order, then one line per kind with more than
-	 * kMaxPerKind: "N more warnings like: <the first of them>". */
+	 * kMaxPerKind (the first kMaxSummaries such kinds): "N more warnings
+	 * like: <the first of them>". */
 	std::vector<std::string> lines() const;
 
 	/** `text` with every run of digits (and decimal point between digits)
